@@ -1,0 +1,21 @@
+// Each subcommand lives in its own file and registers itself with the CLI: it declares its
+// options on a CLI11 subcommand and sets `run`, which returns the process exit code
+// (0 success, 1 "compared and different" where that applies; InputError becomes 2).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace hls4pc::app {
+
+using CommandRun = std::function<int()>;
+using CommandAdder = void (*)(CLI::App& parent, CommandRun& run);
+
+// The list of subcommands, in the order `--help` shows them.
+void add_crosscheck_command(CLI::App& parent, CommandRun& run);
+
+inline constexpr CommandAdder kCommands[] = {
+    &add_crosscheck_command,
+};
+
+}  // namespace hls4pc::app

@@ -1,0 +1,44 @@
+// hls4pc-sim: the command-line front end. Results go to stdout, logs and errors to stderr.
+// Exit codes: 0 ok, 1 a comparison found differences, 2 bad input, 3 internal error.
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+#include "app/command.hpp"
+#include "util/error.hpp"
+
+// libsystemc (linked for the timed pipeline) references sc_main; the CLI has its own main.
+extern "C" int sc_main(int, char**) { return 0; }
+
+int main(int argc, char** argv) {
+    auto logger = spdlog::stderr_color_mt("hls4pc");
+    spdlog::set_default_logger(logger);
+    spdlog::set_pattern("[%l] %v");
+
+    CLI::App app{"hls4pc-sim: a bit-accurate, cycle-approximate simulator of the HLS4PC accelerator"};
+    app.require_subcommand(1);
+    std::string log_level = "info";
+    app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off")
+        ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
+    hls4pc::app::CommandRun run;
+    for (auto add : hls4pc::app::kCommands) add(app, run);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::Success& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);  // prints the message (and usage) to stderr
+        return 2;
+    }
+    spdlog::set_level(spdlog::level::from_str(log_level));
+    try {
+        return run ? run() : 2;
+    } catch (const hls4pc::InputError& e) {
+        spdlog::error("{}", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        spdlog::critical("internal error: {}", e.what());
+        return 3;
+    }
+}

@@ -1,0 +1,16 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One test binary; golden models (tests/golden) use SystemC's sc_fixed and never call the
+# code under test. ctest runs every TEST_CASE in its own process (one SystemC simulation
+# per process, see docs/testing.md).
+file(GLOB_RECURSE HLS4PC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(hls4pc-tests ${HLS4PC_TEST_SOURCES})
+target_include_directories(hls4pc-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hls4pc-tests PRIVATE hls4pc Catch2::Catch2WithMain)
+target_compile_definitions(hls4pc-tests PRIVATE
+  HLS4PC_SIM_EXE="$<TARGET_FILE:hls4pc-sim>"
+  HLS4PC_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+add_dependencies(hls4pc-tests hls4pc-sim)
+catch_discover_tests(hls4pc-tests
+  PROPERTIES ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1" TIMEOUT 600)
