@@ -38,7 +38,7 @@ target_compile_definitions(hls4pc PUBLIC SC_INCLUDE_FX HLS4PC_SOURCE_DIR="${CMAK
 target_link_libraries(hls4pc PUBLIC PkgConfig::SYSTEMC Eigen3::Eigen spdlog::spdlog
                       hdf5::hdf5_cpp hdf5::hdf5 nlohmann_json::nlohmann_json yaml-cpp CLI11::CLI11)
 
-file(GLOB HLS4PC_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/app/*.cpp)
+file(GLOB_RECURSE HLS4PC_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/app/*.cpp)
 add_executable(hls4pc-sim ${HLS4PC_APP_SOURCES})
 target_link_libraries(hls4pc-sim PRIVATE hls4pc)
 

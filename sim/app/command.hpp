@@ -13,9 +13,11 @@ using CommandAdder = void (*)(CLI::App& parent, CommandRun& run);
 
 // The list of subcommands, in the order `--help` shows them.
 void add_crosscheck_command(CLI::App& parent, CommandRun& run);
+void add_stage_command(CLI::App& parent, CommandRun& run);
 
 inline constexpr CommandAdder kCommands[] = {
     &add_crosscheck_command,
+    &add_stage_command,
 };
 
 }  // namespace hls4pc::app

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages hls4pc-sim builds and tests with (docs/dependencies.md).
+# Safe to run again: it only calls apt-get when something is missing.
+set -euo pipefail
+packages=(cmake g++ make pkg-config libsystemc-dev libeigen3-dev libspdlog-dev catch2 libhdf5-dev
+          nlohmann-json3-dev libcli11-dev libyaml-cpp-dev python3-numpy python3-h5py)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  echo "installing: ${missing[*]}" >&2
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi

@@ -1,0 +1,59 @@
+// Small helpers shared by the arithmetic stage kernels (mvau, relu, maxpool, add, dwc,
+// label_select): the library's default fixed-point type, and the checks every kernel makes
+// at its boundary (a divisibility check of folding parameters, raws inside their format).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "fixed/format.hpp"
+#include "kernels/kernel_common.hpp"
+#include "util/error.hpp"
+
+namespace hls4pc::kernels {
+
+// The library's typedefs: ap_fixed<Precision, IntPrecision, AP_RND_ZERO, AP_WRAP> (nn.hpp
+// uses these modes for every Input/Bias/Weights/Mul/Acc/Output type; spec section 3).
+inline fx::Format library_format(int precision, int int_precision) {
+    return fx::Format::make(precision, int_precision, true, fx::Quant::RND_ZERO, fx::Overflow::WRAP);
+}
+
+// "layer 'x': " or "" — the prefix of every validation message.
+inline std::string layer_prefix(const std::string& layer) {
+    return layer.empty() ? std::string() : "layer '" + layer + "': ";
+}
+
+// Throws "<layer>PECount 3 does not divide OFMChannels 64" unless divisor > 0, value > 0 and
+// divisor divides value.
+inline void check_divides(const std::string& layer, const char* divisor_key, long long divisor,
+                          const char* value_key, long long value) {
+    if (value <= 0)
+        throw InputError(layer_prefix(layer) + value_key + " " + std::to_string(value) +
+                         " must be a positive integer");
+    if (divisor <= 0)
+        throw InputError(layer_prefix(layer) + divisor_key + " " + std::to_string(divisor) +
+                         " must be a positive integer");
+    if (value % divisor != 0)
+        throw InputError(layer_prefix(layer) + divisor_key + " " + std::to_string(divisor) +
+                         " does not divide " + value_key + " " + std::to_string(value));
+}
+
+// Throws unless every raw of `values` is a raw of `format` (a caller handing a kernel raws
+// of the wrong format is an input error, not something to wrap silently).
+inline void check_raws(const Frame& values, const fx::Format& format, const std::string& what) {
+    for (std::size_t i = 0; i < values.size(); ++i)
+        if (!format.contains(values[i]))
+            throw InputError(what + "[" + std::to_string(i) + "]: raw " + std::to_string(values[i]) +
+                             " is not a raw of " + format.str());
+}
+
+// Throws unless `size` is a whole number of `per_item`-value items.
+inline std::size_t items_of(std::size_t size, std::size_t per_item, const std::string& what,
+                            const char* item) {
+    if (per_item == 0 || size % per_item != 0)
+        throw InputError(what + ": " + std::to_string(size) + " values are not a whole number of " + item +
+                         "s of " + std::to_string(per_item) + " values");
+    return size / per_item;
+}
+
+}  // namespace hls4pc::kernels
