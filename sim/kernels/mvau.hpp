@@ -104,10 +104,11 @@ Frame mvau_conv_buffer(const MvauConfig& cfg, const Frame& in);
 // The bias is handled per cfg.variant.
 Frame mvau_mac(const MvauConfig& cfg, const MvauWeights& w, const Frame& replicated,
                MvauCounters* counters = nullptr);
-// Conv layer ("mvau-conv") = mvau_conv_buffer + mvau_mac.
+// Conv layer ("mvau-conv") = mvau_conv_buffer + mvau_mac (bias per cfg.variant).
 Frame mvau_conv(const MvauConfig& cfg, const MvauWeights& w, const Frame& in, MvauCounters* counters = nullptr);
 // FC layer (FCMac): in vectors x in_channels (SF words a vector, read once), out vectors x
-// out_channels. Same bits as mvau_mac of the replicated stream with the Fc variant.
+// out_channels. Always the FC order (bias first), whatever cfg.variant says; same bits as
+// mvau_mac of the replicated stream with the Fc variant.
 Frame mvau_fc(const MvauConfig& cfg, const MvauWeights& w, const Frame& in, MvauCounters* counters = nullptr);
 // The whole layer of cfg.variant: mvau_conv for Conv, mvau_fc for Fc.
 Frame mvau_layer(const MvauConfig& cfg, const MvauWeights& w, const Frame& in, MvauCounters* counters = nullptr);
