@@ -45,7 +45,7 @@ int run_stage(const StageOptions& o) {
     }
     if (!kind) throw_bad_value("stage KIND", o.kind, "one of " + names);
     require_path(o.params, "--params", o.kind);
-    require_path(o.paths.in, "--in", o.kind);
+    if (kind->needs_in) require_path(o.paths.in, "--in", o.kind);
     require_path(o.paths.out, "--out", o.kind);
     if (kind->needs_in2) require_path(o.paths.in2, "--in2", o.kind);
     if (kind->needs_weights) {

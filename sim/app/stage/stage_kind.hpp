@@ -31,6 +31,7 @@ struct StageKind {
     std::string summary;
     bool needs_in2 = false, needs_weights = false, has_out2 = false;
     std::function<StageOutputs(StageParams&, const StagePaths&)> run;
+    bool needs_in = true;  // false: the kind generates its stream (urs)
 };
 
 void add_arith_stage_kinds(std::vector<StageKind>& kinds);     // stage_kinds_arith.cpp

@@ -1,0 +1,181 @@
+#include "kernels/knn.hpp"
+
+#include <memory>
+
+#include "util/error.hpp"
+
+namespace hls4pc::kernels {
+
+std::string_view to_string(KnnSort s) { return s == KnnSort::Selection ? "selection" : "insertion"; }
+
+KnnSort parse_knn_sort(std::string_view t) {
+    if (t == "selection" || t == "selection_sort" || t == "selection-sort") return KnnSort::Selection;
+    if (t == "insertion" || t == "insertion_sort" || t == "insertion-sort") return KnnSort::Insertion;
+    throw InputError("kNN sort '" + std::string(t) + "' is unknown, expected selection or insertion");
+}
+
+void KnnConfig::validate() const {
+    if (N < 1 || N > 65536) throw InputError("N " + std::to_string(N) + " is out of range, expected 1..65536");
+    if (K < 1 || K > N)
+        throw InputError("K " + std::to_string(K) + " is out of range, expected 1..N (" + std::to_string(N) + ")");
+    if (PEs < 1) throw InputError("PEs " + std::to_string(PEs) + " must be a positive integer");
+    distance.validate("knn distance");
+    if (distance.centroid_in_point_format)
+        throw InputError("knn distance: centroid_in_point_format is an fps-only setting");
+}
+
+std::uint64_t KnnConfig::cycles(std::uint64_t centers) const {
+    const auto ceil_div = [](std::uint64_t a, std::uint64_t b) { return (a + b - 1) / b; };
+    const std::uint64_t x = (std::uint64_t)PEs;
+    std::uint64_t per = ceil_div((std::uint64_t)N, x) + (std::uint64_t)K;
+    if (sort == KnnSort::Selection)
+        for (int k = 0; k < K; ++k) per += ceil_div((std::uint64_t)(N - k), x);
+    return centers * per;
+}
+
+OverflowCounts KnnCounters::overflows() const {
+    OverflowCounts out;
+    distance.append_to(out, "");
+    out.push_back({"float_swap", float_swap});
+    return out;
+}
+OverflowCounts KnnCounters::hazards() const { return {{"inf_hazard", inf_hazard}}; }
+
+struct KnnEngine::Impl {
+    virtual ~Impl() = default;
+    virtual void neighbours(int center, std::vector<std::int64_t>& out, KnnCounters& c) = 0;
+};
+
+namespace {
+
+template <class D>
+struct EngineT final : KnnEngine::Impl {
+    EngineT(const KnnConfig& cfg, const fx::Format& pt, const Frame& points)
+        : cfg_(cfg), unit_(cfg_.distance, pt, points, cfg.N), inf_(unit_.inf()) {
+        dist_.resize((std::size_t)cfg.N);
+        idx_.resize((std::size_t)cfg.N);
+        kd_.resize((std::size_t)cfg.K);
+        ki_.resize((std::size_t)cfg.K);
+        kf_.resize((std::size_t)cfg.K);
+    }
+
+    D through_float(D v, std::uint64_t* ovf) const {
+        if constexpr (std::is_same_v<D, double>) {
+            return v;  // double mode models no float temporaries
+        } else {
+            const fx::Format& acc = unit_.acc();
+            const float f = (float)acc.to_double(v);
+            return fx::from_double((double)f, acc, ovf);
+        }
+    }
+
+    void neighbours(int center, std::vector<std::int64_t>& out, KnnCounters& c) override {
+        unit_.set_center(center, c.distance);
+        const int n = cfg_.N, k_max = cfg_.K;
+        if (cfg_.sort == KnnSort::Selection) {
+            for (int i = 0; i < n; ++i) {
+                dist_[(std::size_t)i] = unit_.d2(i, c.distance);
+                idx_[(std::size_t)i] = i;
+            }
+            for (int k = 0; k < k_max; ++k) {
+                D best = inf_;
+                int b = k;
+                bool found = false;
+                for (int i = k; i < n; ++i)
+                    if (dist_[(std::size_t)i] < best) {
+                        best = dist_[(std::size_t)i];
+                        b = i;
+                        found = true;
+                    }
+                if (!found) ++c.inf_hazard;
+                const D tmp = dist_[(std::size_t)k];
+                dist_[(std::size_t)k] = dist_[(std::size_t)b];
+                dist_[(std::size_t)b] = cfg_.float_swap ? through_float(tmp, &c.float_swap) : tmp;
+                std::swap(idx_[(std::size_t)k], idx_[(std::size_t)b]);
+                out.push_back(idx_[(std::size_t)k]);
+            }
+        } else {
+            for (int k = 0; k < k_max; ++k) {
+                kd_[(std::size_t)k] = inf_;
+                ki_[(std::size_t)k] = 0;
+                kf_[(std::size_t)k] = 0;
+            }
+            for (int i = 0; i < n; ++i) {
+                const D d = unit_.d2(i, c.distance);
+                for (int k = 0; k < k_max; ++k) {
+                    if (d < kd_[(std::size_t)k]) {
+                        for (int m = k_max - 1; m > k; --m) {
+                            kd_[(std::size_t)m] = kd_[(std::size_t)m - 1];
+                            ki_[(std::size_t)m] = ki_[(std::size_t)m - 1];
+                            kf_[(std::size_t)m] = kf_[(std::size_t)m - 1];
+                        }
+                        kd_[(std::size_t)k] = d;
+                        ki_[(std::size_t)k] = i;
+                        kf_[(std::size_t)k] = 1;
+                        break;
+                    }
+                }
+            }
+            for (int k = 0; k < k_max; ++k) {
+                if (!kf_[(std::size_t)k]) ++c.inf_hazard;
+                out.push_back(ki_[(std::size_t)k]);
+            }
+        }
+    }
+
+    KnnConfig cfg_;
+    detail::DistanceUnit<D> unit_;
+    D inf_;
+    std::vector<D> dist_, kd_;
+    std::vector<std::int64_t> idx_, ki_;
+    std::vector<std::uint8_t> kf_;
+};
+
+}  // namespace
+
+KnnEngine::KnnEngine(const KnnConfig& config, const fx::Format& point, const Frame& points) : impl_(nullptr) {
+    config.validate();
+    detail::check_points(points, config.N, point, "knn input");
+    if (config.distance.use_double)
+        impl_ = new EngineT<double>(config, point, points);
+    else
+        impl_ = new EngineT<std::int64_t>(config, point, points);
+}
+
+KnnEngine::~KnnEngine() { delete impl_; }
+
+void KnnEngine::neighbours(int center_index, std::vector<std::int64_t>& out, KnnCounters& counters) {
+    impl_->neighbours(center_index, out, counters);
+}
+
+std::vector<std::int64_t> knn_neighbours(const KnnConfig& config, const fx::Format& point, const Frame& points,
+                                         const std::vector<std::int64_t>& centers, KnnCounters* counters) {
+    KnnEngine engine(config, point, points);
+    for (std::size_t g = 0; g < centers.size(); ++g)
+        if (centers[g] < 0 || centers[g] >= config.N)
+            throw InputError("knn: center " + std::to_string(g) + " index " + std::to_string(centers[g]) +
+                             " is out of range, expected 0..N-1 (" + std::to_string(config.N - 1) + ")");
+    KnnCounters local;
+    std::vector<std::int64_t> out;
+    out.reserve(centers.size() * (std::size_t)config.K);
+    for (std::int64_t c : centers) engine.neighbours((int)c, out, local);
+    if (counters) {
+        counters->distance.coordinate += local.distance.coordinate;
+        counters->distance.center += local.distance.center;
+        counters->distance.difference += local.distance.difference;
+        counters->distance.d2 += local.distance.d2;
+        counters->float_swap += local.float_swap;
+        counters->inf_hazard += local.inf_hazard;
+    }
+    return out;
+}
+
+Frame gather_points(const Frame& points, const std::vector<std::int64_t>& indices) {
+    Frame out;
+    out.reserve(indices.size() * 3);
+    for (std::int64_t i : indices)
+        for (int c = 0; c < 3; ++c) out.push_back(points[(std::size_t)i * 3 + (std::size_t)c]);
+    return out;
+}
+
+}  // namespace hls4pc::kernels
