@@ -12,18 +12,14 @@
 #include "kernels/kernel_common.hpp"
 #include "support/paths.hpp"
 #include "support/run_cli.hpp"
+#include "support/scratch.hpp"
 
 using namespace hls4pc;
 using testsupport::run_cli;
+using testsupport::write_json;
+using Dir = testsupport::ScratchDir;
 
 namespace {
-
-struct Dir {
-    std::filesystem::path path;
-    explicit Dir(const std::string& name) : path(testsupport::scratch_dir(name)) {}
-    ~Dir() { std::filesystem::remove_all(path); }
-    std::string file(const std::string& name) const { return (path / name).string(); }
-};
 
 std::vector<std::int64_t> random_raws(std::mt19937_64& rng, std::size_t n, const fx::Format& f) {
     std::vector<std::int64_t> v(n);
@@ -39,8 +35,6 @@ void write_dump(const std::string& path, const std::vector<std::int64_t>& values
 std::vector<std::int64_t> read_dump(const std::string& path, int lanes, const fx::Format& f) {
     return kernels::unpack(fx::read_hex_dump(path, lanes, f.width), f);
 }
-
-void write_json(const std::string& path, const nlohmann::json& j) { std::ofstream(path) << j.dump(2); }
 
 void put_format(nlohmann::json& j, const std::string& prefix, const fx::Format& f) {
     j[prefix + "Precision"] = f.width;

@@ -14,20 +14,14 @@
 #include "kernels/kernel_common.hpp"
 #include "support/paths.hpp"
 #include "support/run_cli.hpp"
+#include "support/scratch.hpp"
 
 using namespace hls4pc;
 using testsupport::run_cli;
+using testsupport::write_json;
+using Dir = testsupport::ScratchDir;
 
 namespace {
-
-struct Dir {
-    std::filesystem::path path;
-    explicit Dir(const std::string& name) : path(testsupport::scratch_dir(name)) {}
-    ~Dir() { std::filesystem::remove_all(path); }
-    std::string file(const std::string& name) const { return (path / name).string(); }
-};
-
-void write_json(const std::string& path, const nlohmann::json& j) { std::ofstream(path) << j.dump(2); }
 
 const fx::Format kIndex = fx::Format::make(16, 16, false);
 

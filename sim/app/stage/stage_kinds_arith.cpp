@@ -50,6 +50,26 @@ void require_positive(const StageParams& p, const std::string& key, int value) {
     if (value < 1) p.fail(key, std::to_string(value), "a positive integer");
 }
 
+// The shape every element-wise stage shares: IFMDim pixels of IFMChannels values in words of
+// SIMDWidth lanes. The keys are read here; checked by check() once all keys are read.
+struct PixelStream {
+    int channels = 0, dim = 0, simd = 0;
+    static PixelStream read(StageParams& p) {
+        PixelStream s;
+        s.channels = p.integer("IFMChannels");
+        s.dim = p.integer("IFMDim");
+        s.simd = p.integer("SIMDWidth");
+        return s;
+    }
+    void check(const StageParams& p) const {
+        require_positive(p, "IFMDim", dim);
+        require_positive(p, "SIMDWidth", simd);
+        p.require_divides("SIMDWidth", simd, "IFMChannels", channels);
+    }
+    std::size_t words_per_frame() const { return (std::size_t)dim * (std::size_t)(channels / simd); }
+    static constexpr const char* kFrame = "IFMDim pixels of IFMChannels/SIMDWidth words";
+};
+
 // --- MVAU -------------------------------------------------------------------------------
 
 struct MvauStageConfig {
@@ -128,7 +148,6 @@ StageOutputs run_mvau(StageParams& p, const StagePaths& paths, MvauPort port) {
                                  : port == MvauPort::Mac ? "OFMDim pixels of NF*SF words"
                                                          : "IFMDim pixels of IFMChannels/SIMDWidth words",
                                  &r.frames);
-    kernels::MvauCounters total;
     const Frame out = frame_by_frame(in, in.size() / r.frames, [&](const Frame& f) {
         kernels::MvauCounters c;
         Frame o = port == MvauPort::Conv ? kernels::mvau_conv(cfg, w, f, &c)
@@ -144,20 +163,17 @@ StageOutputs run_mvau(StageParams& p, const StagePaths& paths, MvauPort port) {
 // --- element-wise and pooling --------------------------------------------------------------
 
 StageOutputs run_relu(StageParams& p, const StagePaths& paths) {
+    const PixelStream shape = PixelStream::read(p);
     kernels::ReluConfig cfg;
-    cfg.channels = p.integer("IFMChannels");
-    const int dim = p.integer("IFMDim");
-    cfg.simd = p.integer("SIMDWidth");
+    cfg.channels = shape.channels;
+    cfg.simd = shape.simd;
     cfg.input = p.format("Input", kRndZero, kWrap);
     cfg.output = p.format("Output", kRndZero, kWrap);
     p.reject_unknown_keys();
-    require_positive(p, "IFMDim", dim);
-    require_positive(p, "SIMDWidth", cfg.simd);
-    p.require_divides("SIMDWidth", cfg.simd, "IFMChannels", cfg.channels);
+    shape.check(p);
     cfg.validate();
     StageOutputs r;
-    const Frame in = read_frames(paths.in, cfg.simd, cfg.input, (std::size_t)dim * (std::size_t)cfg.fold(),
-                                 "IFMDim pixels of IFMChannels/SIMDWidth words", &r.frames);
+    const Frame in = read_frames(paths.in, cfg.simd, cfg.input, shape.words_per_frame(), PixelStream::kFrame, &r.frames);
     const Frame out = frame_by_frame(in, in.size() / r.frames, [&](const Frame& f) {
         kernels::ReluCounters c;
         Frame o = kernels::relu(cfg, f, &c);
@@ -169,31 +185,29 @@ StageOutputs run_relu(StageParams& p, const StagePaths& paths) {
 }
 
 StageOutputs run_maxpool(StageParams& p, const StagePaths& paths, bool windowed) {
-    kernels::MaxPoolConfig cfg;
     const int k = p.integer("KernelDim");
-    cfg.channels = p.integer("IFMChannels");
-    const int dim = p.integer("IFMDim");
+    const PixelStream shape = PixelStream::read(p);
     const int stride = p.integer("Stride"), padding = p.integer("Padding");
     const int ofm_ch = p.integer("OFMChannels"), ofm_dim = p.integer("OFMDim");
-    cfg.simd = p.integer("SIMDWidth");
+    kernels::MaxPoolConfig cfg;
+    cfg.channels = shape.channels;
+    cfg.simd = shape.simd;
     cfg.input = p.format("Input", kRndZero, kWrap);
     cfg.output = p.format("Output", kRndZero, kWrap);
     p.reject_unknown_keys();
     if (!windowed) require_value(p, "KernelDim", k, 2, "the library's MaxPool1D pools pairs");
     require_positive(p, "KernelDim", k);
-    require_positive(p, "IFMDim", dim);
+    shape.check(p);
     require_value(p, "Stride", stride, k, "non-overlapping windows: Stride = KernelDim");
     require_value(p, "Padding", padding, 0, "no padding");
     require_value(p, "OFMChannels", ofm_ch, cfg.channels, "pooling keeps the channels");
-    require_value(p, "OFMDim", ofm_dim, dim / k, "IFMDim / KernelDim");
-    if (windowed && dim % k != 0) p.fail("IFMDim", std::to_string(dim), "a multiple of KernelDim (" + std::to_string(k) + ")");
-    require_positive(p, "SIMDWidth", cfg.simd);
-    p.require_divides("SIMDWidth", cfg.simd, "IFMChannels", cfg.channels);
+    require_value(p, "OFMDim", ofm_dim, shape.dim / k, "IFMDim / KernelDim");
+    if (windowed && shape.dim % k != 0)
+        p.fail("IFMDim", std::to_string(shape.dim), "a multiple of KernelDim (" + std::to_string(k) + ")");
     cfg.window = k;
     cfg.validate();
     StageOutputs r;
-    const Frame in = read_frames(paths.in, cfg.simd, cfg.input, (std::size_t)dim * (std::size_t)cfg.fold(),
-                                 "IFMDim pixels of IFMChannels/SIMDWidth words", &r.frames);
+    const Frame in = read_frames(paths.in, cfg.simd, cfg.input, shape.words_per_frame(), PixelStream::kFrame, &r.frames);
     const Frame out = frame_by_frame(in, in.size() / r.frames, [&](const Frame& f) {
         kernels::MaxPoolCounters c;
         Frame o = windowed ? kernels::maxpool_windowed(cfg, f, &c) : kernels::maxpool_pairwise(cfg, f, &c);
@@ -205,25 +219,20 @@ StageOutputs run_maxpool(StageParams& p, const StagePaths& paths, bool windowed)
 }
 
 StageOutputs run_add(StageParams& p, const StagePaths& paths) {
+    const PixelStream shape = PixelStream::read(p);
     kernels::AddConfig cfg;
-    cfg.channels = p.integer("IFMChannels");
-    const int dim = p.integer("IFMDim");
-    cfg.simd = p.integer("SIMDWidth");
+    cfg.channels = shape.channels;
+    cfg.simd = shape.simd;
     cfg.input_a = p.format("In1", kRndZero, kWrap);
     cfg.input_b = p.format("In2", kRndZero, kWrap);
     cfg.output = p.format("Output", kRndZero, kWrap);
     p.reject_unknown_keys();
-    require_positive(p, "IFMDim", dim);
-    require_positive(p, "SIMDWidth", cfg.simd);
-    p.require_divides("SIMDWidth", cfg.simd, "IFMChannels", cfg.channels);
+    shape.check(p);
     cfg.validate();
-    const std::size_t words = (std::size_t)dim * (std::size_t)cfg.fold();
     StageOutputs r;
     std::size_t frames_b = 0;
-    const Frame a = read_frames(paths.in, cfg.simd, cfg.input_a, words, "IFMDim pixels of IFMChannels/SIMDWidth words",
-                                &r.frames);
-    const Frame b = read_frames(paths.in2, cfg.simd, cfg.input_b, words,
-                                "IFMDim pixels of IFMChannels/SIMDWidth words", &frames_b);
+    const Frame a = read_frames(paths.in, cfg.simd, cfg.input_a, shape.words_per_frame(), PixelStream::kFrame, &r.frames);
+    const Frame b = read_frames(paths.in2, cfg.simd, cfg.input_b, shape.words_per_frame(), PixelStream::kFrame, &frames_b);
     if (frames_b != r.frames)
         throw InputError(paths.in2 + ": " + std::to_string(frames_b) + " frames, but " + paths.in + " has " +
                          std::to_string(r.frames) + " (the two inputs of add go in lock step)");
