@@ -22,11 +22,6 @@ void FpsConfig::validate() const {
                          " have binary points more than 60 bits apart");
 }
 
-std::uint64_t FpsConfig::cycles() const {
-    const std::uint64_t per = ((std::uint64_t)N + (std::uint64_t)UF - 1) / (std::uint64_t)UF;
-    return 2 * (std::uint64_t)N + (std::uint64_t)NPOINT * per;
-}
-
 namespace {
 
 template <class D>

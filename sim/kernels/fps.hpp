@@ -35,7 +35,6 @@ struct FpsConfig {
     void validate() const;  // throws InputError naming the field
     fx::Format point() const { return point_format(WL, IWL); }
     // Default loop model: N (read) + N (dist init) + NPOINT * ceil(N/UF).
-    std::uint64_t cycles() const;
 };
 
 using FpsCounters = DistanceCounts;

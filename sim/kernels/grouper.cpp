@@ -122,14 +122,6 @@ void GrouperConfig::validate() const {
 
 std::string GrouperConfig::kind() const { return "grouper-" + std::string(to_string(sampling)); }
 
-std::uint64_t GrouperConfig::cycles() const {
-    const std::uint64_t sampling_cycles =
-        sampling == Sampling::URS
-            ? urs_config(N, G, lfsr).cycles() - (std::uint64_t)G  // emission overlaps the kNN
-            : (std::uint64_t)G * (((std::uint64_t)N + (std::uint64_t)PEs - 1) / (std::uint64_t)PEs);
-    return (std::uint64_t)N + sampling_cycles + knn_config(N, S, PEs, sort, distance, false).cycles((std::uint64_t)G);
-}
-
 GrouperKernel::GrouperKernel(const GrouperConfig& config) : config_(config), lfsr_((config.validate(), config.lfsr)) {}
 
 GrouperResult GrouperKernel::run_frame(const Frame& points, const Frame& features) {

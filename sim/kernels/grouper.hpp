@@ -110,7 +110,6 @@ struct GrouperConfig {
     fx::Format output_format() const { return output_feature ? *output_feature : feature; }
     std::string kind() const;  // "grouper-urs" / "grouper-fps"
     // Loop model (spec section 8): N read + sampling + G * (kNN per group).
-    std::uint64_t cycles() const;
 };
 
 struct GrouperResult {

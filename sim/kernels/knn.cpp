@@ -24,15 +24,6 @@ void KnnConfig::validate() const {
         throw InputError("knn distance: centroid_in_point_format is an fps-only setting");
 }
 
-std::uint64_t KnnConfig::cycles(std::uint64_t centers) const {
-    const auto ceil_div = [](std::uint64_t a, std::uint64_t b) { return (a + b - 1) / b; };
-    const std::uint64_t x = (std::uint64_t)PEs;
-    std::uint64_t per = ceil_div((std::uint64_t)N, x) + (std::uint64_t)K;
-    if (sort == KnnSort::Selection)
-        for (int k = 0; k < K; ++k) per += ceil_div((std::uint64_t)(N - k), x);
-    return centers * per;
-}
-
 OverflowCounts KnnCounters::overflows() const {
     OverflowCounts out;
     distance.append_to(out, "");

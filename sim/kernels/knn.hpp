@@ -41,7 +41,6 @@ struct KnnConfig {
     // Loop model of spec section 8 for `centers` centers, after the N-cycle read:
     // selection: centers * (ceil(N/X) + sum_k ceil((N-k)/X) + K);
     // insertion: centers * (ceil(N/X) + K).
-    std::uint64_t cycles(std::uint64_t centers) const;
 };
 
 struct KnnCounters {

@@ -20,10 +20,6 @@ fx::Format UrsConfig::index_format() const {
     return f;
 }
 
-std::uint64_t UrsConfig::cycles() const {
-    return (std::uint64_t)MAX_N + (std::uint64_t)step_count() + (std::uint64_t)MAX_NPOINT;
-}
-
 std::vector<std::int64_t> urs_sample(const UrsConfig& config, Lfsr& lfsr, UrsCounters* counters) {
     const std::uint64_t mask = (std::uint64_t(1) << config.INDEX_WIDTH) - 1;
     std::uint64_t index_ovf = 0;

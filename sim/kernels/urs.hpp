@@ -34,7 +34,6 @@ struct UrsConfig {
     int step_count() const { return steps == UrsSteps::Full ? MAX_N : MAX_N - 1; }
     fx::Format index_format() const;  // ap_uint<INDEX_WIDTH>
     // Loop model of spec section 8: N (index init) + steps (shuffle) + NPOINT (emit).
-    std::uint64_t cycles() const;
 };
 
 struct UrsCounters {

@@ -143,7 +143,5 @@ TEST_CASE("knn: validation and timing model", "[knn]") {
     c.N = 8;
     c.K = 2;
     c.PEs = 4;
-    // per center: ceil(8/4) + ceil(8/4) + ceil(7/4) + K = 2 + 2 + 2 + 2
-    CHECK(c.cycles(1) == 8);
     CHECK(parse_knn_sort("insertion_sort") == KnnSort::Insertion);
 }

@@ -88,7 +88,6 @@ TEST_CASE("urs: N-1-step and N-step variants differ only by the last self-swap",
     c.steps = UrsSteps::AllButLast;
     const Frame short_ = UrsKernel(c).run_frame();
     CHECK(full == short_);  // the last step always swaps idx[N-1] with itself
-    CHECK(c.cycles() == 512 + 511 + 512);
 }
 
 TEST_CASE("urs: validation names the field", "[urs]") {

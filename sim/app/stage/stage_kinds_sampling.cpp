@@ -26,7 +26,7 @@ kernels::LfsrConfig read_lfsr(StageParams& p) {
     const std::string reset = p.text("LfsrReset", "per_frame");
     try {
         l.reset = kernels::parse_lfsr_reset(reset);
-    } catch (const InputError& e) {
+    } catch (const InputError&) {
         p.fail("LfsrReset", reset, "per_frame or free_running");
     }
     try {
@@ -61,10 +61,6 @@ kernels::DistanceConfig read_distance(StageParams& p, kernels::DistanceConfig d)
         throw InputError(p.file() + ": DistanceFormat/DistanceINF: " + e.what());
     }
     return d;
-}
-
-kernels::KnnSort sort_of(const std::string& kind) {
-    return kind.find("insertion") != std::string::npos ? kernels::KnnSort::Insertion : kernels::KnnSort::Selection;
 }
 
 // Reads N points a frame (one word of 3 coordinates each) and returns the frame count.
