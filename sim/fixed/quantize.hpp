@@ -52,7 +52,7 @@ inline Quantized quantize(wide_t src, int src_frac, int dst_frac, Quant q) {
         if (shift <= 126) {
             const wide_t top = src >> (126 - shift);
             if (top == 0 || top == -1) {
-                out.raw = src << shift;
+                out.raw = (wide_t)((uwide_t)src << shift);  // shifting a negative signed value is UB in C++17
                 return out;
             }
         }
@@ -159,7 +159,7 @@ inline Exact add(const Exact& a, const Exact& b) {
         if (shift > 125 || (top != 0 && top != -1))
             throw InputError("fixed-point sum: aligning binary points " + std::to_string(shift) +
                              " bits apart needs more than 127 bits");
-        aligned <<= shift;
+        aligned = (wide_t)((uwide_t)aligned << shift);
     }
     wide_t sum = 0;
     if (__builtin_add_overflow(fine.raw, aligned, &sum))

@@ -5,7 +5,8 @@
 namespace hls4pc::kernels {
 
 void UrsConfig::validate() const {
-    if (MAX_N < 1) throw InputError("MAX_N " + std::to_string(MAX_N) + " must be a positive integer");
+    if (MAX_N < 1 || MAX_N > (1 << 24))
+        throw InputError("MAX_N " + std::to_string(MAX_N) + " is out of range, expected 1..16777216 points");
     if (MAX_NPOINT < 0 || MAX_NPOINT > MAX_N)
         throw InputError("MAX_NPOINT " + std::to_string(MAX_NPOINT) + " is out of range, expected 0..MAX_N (" +
                          std::to_string(MAX_N) + ")");

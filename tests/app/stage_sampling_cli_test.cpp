@@ -69,6 +69,17 @@ TEST_CASE("stage CLI: urs gives the golden LFSR shuffle, per frame or free runni
                                      {"LfsrReset", "free_running"}});
     r = run_cli("stage urs --params " + d.file("free.json") + " --out " + d.file("free.hex"));
     REQUIRE(r.exit_code == 0);
+    // Sizes are checked before anything is allocated.
+    write_json(d.file("huge.json"), {{"MAX_N", 100000000}, {"MAX_NPOINT", 256}});
+    auto bad = run_cli("stage urs --params " + d.file("huge.json") + " --out " + d.file("huge.hex"));
+    CHECK(bad.exit_code == 2);
+    CHECK_THAT(bad.err, Catch::Contains("MAX_N 100000000 is out of range"));
+    write_json(d.file("many.json"), {{"MAX_N", 512}, {"MAX_NPOINT", 256}, {"Frames", 1000000}});
+    bad = run_cli("stage urs --params " + d.file("many.json") + " --out " + d.file("huge.hex"));
+    CHECK(bad.exit_code == 2);
+    CHECK_THAT(bad.err, Catch::Contains("key 'Frames': got '1000000'"));
+    CHECK_FALSE(std::filesystem::exists(d.file("huge.hex")));
+
     const auto second = golden::urs(512, 256, 16, 512, lfsr);  // the golden LFSR carries on
     const auto free = read_dump(d.file("free.hex"), 1, kIndex);
     CHECK(std::vector<std::int64_t>(free.begin() + 256, free.end()) == second);

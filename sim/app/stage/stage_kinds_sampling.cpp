@@ -1,6 +1,8 @@
 // `stage` glue for the sampling kernels: urs, fps, {urs,fps}-knn-{selection,insertion},
 // grouper-urs, grouper-fps. Keys are the library's template parameters plus a few optional
 // keys of our own (docs/stage-command.md).
+#include <algorithm>
+
 #include "app/stage/stage_kind.hpp"
 #include "kernels/fps.hpp"
 #include "kernels/grouper.hpp"
@@ -90,7 +92,8 @@ StageOutputs run_urs(StageParams& p, const StagePaths& paths) {
     cfg.lfsr = read_lfsr(p);
     const int frames = p.integer("Frames", 1);
     p.reject_unknown_keys();
-    if (frames < 1 || frames > 1000000) p.fail("Frames", std::to_string(frames), "1..1000000");
+    if (frames < 1 || (long long)frames * std::max(cfg.MAX_NPOINT, 1) > (1LL << 26))
+        p.fail("Frames", std::to_string(frames), "at least 1, with Frames x MAX_NPOINT at most 2^26 output words");
     validated(p.file(), [&] { cfg.validate(); });
     kernels::UrsKernel kernel(cfg);
     Frame out;
