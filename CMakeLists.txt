@@ -11,6 +11,7 @@ set(HLS4PC_MARCH "x86-64-v3" CACHE STRING "value for -march (empty: compiler def
 option(HLS4PC_SANITIZE "build with -fsanitize=address,undefined" OFF)
 option(HLS4PC_BUILD_TESTS "build the Catch2 test suite" ON)
 option(HLS4PC_BUILD_BENCH "build the benchmarks in bench/ (bench/run runs them)" ON)
+option(HLS4PC_FUZZ "build only the libFuzzer targets in fuzz/ (needs clang; fuzz/run.sh, docs/robustness.md)" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)  # SystemC ships only a .pc file
@@ -25,14 +26,22 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(HLS4PC_MARCH)
   add_compile_options(-march=${HLS4PC_MARCH})
 endif()
-if(HLS4PC_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+if(HLS4PC_SANITIZE)  # the sanitizer suite of CI (docs/robustness.md)
+  # -O1 (after the build type's -O3 on the command line, so it wins): half the compile time
+  # of -O3 under ASan, which is most of the sanitizer job's time in CI.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(HLS4PC_FUZZ)  # a separate clang build of the readers and the fuzz targets only
+  add_subdirectory(fuzz)
+  return()
 endif()
 
 # The library: everything in sim/ except the CLI front end.
 file(GLOB_RECURSE HLS4PC_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.cpp)
 list(FILTER HLS4PC_LIB_SOURCES EXCLUDE REGEX "/sim/app/")
+list(FILTER HLS4PC_LIB_SOURCES EXCLUDE REGEX "/sim/util/asan_systemc.cpp$")  # executables only, below
 add_library(hls4pc STATIC ${HLS4PC_LIB_SOURCES})
 target_include_directories(hls4pc PUBLIC ${CMAKE_SOURCE_DIR}/sim)
 target_compile_definitions(hls4pc PUBLIC SC_INCLUDE_FX HLS4PC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -50,4 +59,16 @@ endif()
 if(HLS4PC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# Sanitizer builds: SystemC 2.3.4 tells ASan its coroutine stack switches but names the main
+# coroutine's stack (NULL, 0); sim/util/asan_systemc.cpp corrects that. It must be part of
+# each executable (not the static library) so that libsystemc's weak reference binds to it.
+if(HLS4PC_SANITIZE)
+  foreach(exe hls4pc-sim hls4pc-tests)
+    if(TARGET ${exe})
+      target_sources(${exe} PRIVATE ${CMAKE_SOURCE_DIR}/sim/util/asan_systemc.cpp)
+      target_link_libraries(${exe} PRIVATE ${CMAKE_DL_LIBS})
+    endif()
+  endforeach()
 endif()

@@ -1,9 +1,17 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages hls4pc-sim builds and tests with (docs/dependencies.md).
 # Safe to run again: it only calls apt-get when something is missing.
+#   bash .ci/install-deps.sh           the build and the test suite
+#   bash .ci/install-deps.sh --fuzz    also clang and its runtime (libFuzzer) for fuzz/run.sh
 set -euo pipefail
 packages=(cmake g++ make pkg-config libsystemc-dev libeigen3-dev libspdlog-dev catch2 libhdf5-dev
           nlohmann-json3-dev libcli11-dev libyaml-cpp-dev python3-numpy python3-h5py python3-yaml)
+for arg in "$@"; do
+  case "$arg" in
+    --fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    *) echo "install-deps.sh: unknown option '$arg' (expected --fuzz)" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -20,6 +20,7 @@ shape error (the message names the array index, the layer and the expected vs ac
 import argparse
 import os
 import sys
+import zipfile
 
 import numpy as np
 
@@ -33,14 +34,44 @@ class LayoutError(Exception):
     pass
 
 
+MAX_NPZ_ARRAYS = 10000
+MAX_ARRAY_VALUES = 1 << 26  # per array: far above any layer here (512 x 256)
+
+
 def npz_arrays(path):
     """The arrays of an np.savez file in savez order (arr_0, arr_1, ... by number; a file with
-    other names keeps its stored order)."""
-    z = np.load(path, allow_pickle=False)
+    other names keeps its stored order). Raises LayoutError for a file that is missing, not an
+    npz archive, holds pickled objects, non-numeric or absurdly large arrays."""
+    if os.path.isdir(path):
+        raise LayoutError("%s: is a directory, expected an .npz file (np.savez)" % path)
+    try:
+        z = np.load(path, allow_pickle=False)
+    except FileNotFoundError:
+        raise LayoutError("%s: no such file, expected an .npz file (np.savez)" % path)
+    except (ValueError, OSError, EOFError, zipfile.BadZipFile) as e:
+        raise LayoutError("%s: not an .npz archive of arrays, expected np.savez output (%s)" % (path, e))
+    if not hasattr(z, "files"):  # np.load of a plain .npy gives one array
+        raise LayoutError("%s: a single .npy array, expected an .npz archive (np.savez)" % path)
     names = list(z.files)
+    if len(names) > MAX_NPZ_ARRAYS:
+        raise LayoutError("%s: %d arrays, expected at most %d" % (path, len(names), MAX_NPZ_ARRAYS))
     if all(n.startswith("arr_") and n[4:].isdigit() for n in names):
         names.sort(key=lambda n: int(n[4:]))
-    return [(n, z[n]) for n in names]
+    out = []
+    for n in names:
+        try:
+            a = z[n]
+        except (ValueError, OSError, EOFError, KeyError) as e:  # pickled objects, damaged members
+            raise LayoutError("%s: array '%s' cannot be read, expected plain numeric arrays (%s)" % (path, n, e))
+        except Exception as e:  # zipfile.BadZipFile, zlib.error and other damage
+            raise LayoutError("%s: array '%s' cannot be read, the archive is damaged (%s: %s)"
+                              % (path, n, type(e).__name__, e))
+        if a.dtype.kind not in "biuf":
+            raise LayoutError("%s: array '%s' has dtype %s, expected numbers" % (path, n, a.dtype))
+        if a.size > MAX_ARRAY_VALUES:
+            raise LayoutError("%s: array '%s' has %d values, expected at most %d" % (path, n, a.size, MAX_ARRAY_VALUES))
+        out.append((n, a))
+    return out
 
 
 def expected_arrays(layers):
@@ -156,13 +187,25 @@ def main(argv=None):
         print("import_npz: bit widths must be 2..32", file=sys.stderr)
         return 2
     try:
-        model = hw.load_model(args.model)
-        layers = hw.model_layers(model)
+        try:
+            model = hw.load_model(args.model)
+        except OSError as e:
+            raise LayoutError("%s: cannot read the model file (%s)" % (args.model, e.strerror or e))
+        except Exception as e:  # yaml.YAMLError, json.JSONDecodeError, the fallback reader's errors
+            raise LayoutError("%s: not a valid model file (%s: %s)" % (args.model, type(e).__name__, e))
+        if not isinstance(model, dict):
+            raise LayoutError("%s: expected a map of model fields at the top level" % args.model)
+        try:
+            layers = hw.model_layers(model)
+            stages = hw.model_stages(model) if args.geo else None
+        except (KeyError, TypeError, ValueError) as e:
+            raise LayoutError("%s: not a valid model (missing or wrong field: %s: %s)"
+                              % (args.model, type(e).__name__, e))
         try:
             got = collect(npz_arrays(args.npz), layers)
         except LayoutError as e:
             raise LayoutError("%s: %s" % (args.npz, e))
-        geo = read_geo(args.geo, hw.model_stages(model)) if args.geo else None
+        geo = read_geo(args.geo, stages) if args.geo else None
     except LayoutError as e:
         print("import_npz: %s" % e, file=sys.stderr)
         return 2
@@ -174,6 +217,11 @@ def main(argv=None):
            "weights %d bits, biases %d bits, AP_RND_CONV/AP_SAT; act-bits %d not applied)"
            % (os.path.basename(args.npz), " + " + os.path.basename(args.geo) if args.geo else "", BN_EPS,
               args.weight_bits, args.bias_bits, args.act_bits))
+    out_dir = os.path.dirname(os.path.abspath(args.out))
+    if os.path.isdir(args.out) or not os.path.isdir(out_dir):
+        print("import_npz: %s: cannot write the weights file here (%s), expected a file path in an existing directory"
+              % (args.out, "a directory" if os.path.isdir(args.out) else "no directory " + out_dir), file=sys.stderr)
+        return 2
     hw.write_weights(args.out, model.get("name", "model"), out, source=src, geo=geo)
     nw = sum(L["c_in"] * L["c_out"] for L in layers)
     print("import_npz: %d layers (%d weights) from %s -> %s" % (len(layers), nw, args.npz, args.out))

@@ -21,11 +21,13 @@ void add_sweep_command(CLI::App& parent, CommandRun& run);
 void add_sweep_merge_command(CLI::App& parent, CommandRun& run);
 void add_fold_command(CLI::App& parent, CommandRun& run);
 void add_calibrate_command(CLI::App& parent, CommandRun& run);
+void add_export_hls_command(CLI::App& parent, CommandRun& run);
 
 inline constexpr CommandAdder kCommands[] = {
     &add_run_command,
     &add_estimate_command,
     &add_crosscheck_command,
+    &add_export_hls_command,
     &add_stage_command,
     &add_make_dataset_command,
     &add_sweep_command,

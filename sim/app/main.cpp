@@ -25,6 +25,27 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
     hls4pc::app::CommandRun run;
     for (auto add : hls4pc::app::kCommands) add(app, run);
+    // A misspelt command would otherwise be reported as "A subcommand is required".
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--log-level") {
+            ++i;
+            continue;
+        }
+        if (!a.empty() && a[0] == '-') continue;
+        std::string names;
+        bool known = false;
+        for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+            names += (names.empty() ? "" : ", ") + sub->get_name();
+            known = known || sub->get_name() == a;
+        }
+        if (!known) {
+            std::cerr << "hls4pc-sim: unknown command '" << a << "', expected one of " << names
+                      << " (see --help)\n";
+            return 2;
+        }
+        break;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {
@@ -39,8 +60,14 @@ int main(int argc, char** argv) {
     } catch (const hls4pc::InputError& e) {
         spdlog::error("{}", e.what());
         return 2;
+    } catch (const std::bad_alloc&) {
+        spdlog::critical("internal error: out of memory (an input too large for this machine?)");
+        return 3;
     } catch (const std::exception& e) {
         spdlog::critical("internal error: {}", e.what());
+        return 3;
+    } catch (...) {
+        spdlog::critical("internal error: an unknown exception");
         return 3;
     }
 }

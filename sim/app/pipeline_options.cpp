@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <filesystem>
+
 #include "graph/hw_spec.hpp"
 #include "graph/model_spec.hpp"
 
@@ -29,6 +31,16 @@ Pipeline load_pipeline(const PipelineOptions& o) {
             spdlog::warn("{}: made for model '{}', running model '{}'", o.weights, p.weights->model, p.model.name);
     }
     return p;
+}
+
+std::string bundled_path(const std::string& relative) { return std::string(HLS4PC_SOURCE_DIR) + "/" + relative; }
+
+bool use_bundled_weights(Pipeline& p) {
+    const std::string file = bundled_path("data/procedural40/pointmlp_lite_w8a8.h5");
+    if (p.weights || p.model.name != "pointmlp-lite" || !std::filesystem::exists(file)) return false;
+    p.weights = io::load_weights_file(file);
+    spdlog::info("weights: the bundled ones trained on data/procedural40 ({}); --weights for others", file);
+    return true;
 }
 
 graph::Graph build_graph(const Pipeline& p, const PipelineOptions& o, const io::WeightsFile* override_weights) {

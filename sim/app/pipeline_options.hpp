@@ -36,6 +36,11 @@ struct Pipeline {
     std::optional<io::WeightsFile> weights;
 };
 Pipeline load_pipeline(const PipelineOptions& o);
+// A file of the source tree (bundled data, weights, configs).
+std::string bundled_path(const std::string& relative);
+// The weights trained on the bundled data (data/procedural40/pointmlp_lite_w8a8.h5) when no
+// --weights was given and the model is PointMLP-Lite; true when it loaded them.
+bool use_bundled_weights(Pipeline& p);
 graph::Graph build_graph(const Pipeline& p, const PipelineOptions& o, const io::WeightsFile* override_weights = nullptr);
 graph::Graph build_pipeline(const PipelineOptions& o);
 

@@ -15,6 +15,7 @@
 #include "app/command.hpp"
 #include "app/pipeline_options.hpp"
 #include "app/run_outputs.hpp"
+#include "check/dump_directory.hpp"
 #include "functional/functional_run.hpp"
 #include "io/dataset.hpp"
 #include "io/synthetic_clouds.hpp"
@@ -52,18 +53,16 @@ struct RunOptions {
     std::string precision;
     std::string sweep;  // "" = no sweep
     std::string sweep_csv, sweep_svg;
-    bool float_only = false, no_float = false;
+    bool float_only = false, no_float = false, with_float = false;
     std::size_t compare_frames = 4;
 };
-
-std::string bundled(const std::string& rel) { return std::string(HLS4PC_SOURCE_DIR) + "/" + rel; }
 
 // The bundled default: the procedural data set and the weights trained on it, for the
 // default model.
 void apply_defaults(RunOptions& o, const Pipeline& p) {
     if (!o.data.empty() || o.synthetic) return;
-    if (!std::filesystem::exists(bundled("data/procedural40/test_files.txt"))) return;
-    o.data = bundled("data/procedural40");
+    if (!std::filesystem::exists(bundled_path("data/procedural40/test_files.txt"))) return;
+    o.data = bundled_path("data/procedural40");
     spdlog::info("data: the bundled procedural data set ({}); --synthetic for synthetic clouds", o.data);
 }
 
@@ -184,12 +183,7 @@ int run_pipeline(RunOptions o) {
         throw_bad_value("--selection", o.selection, "first or random");
     Pipeline p = load_pipeline(o.pipeline);
     apply_defaults(o, p);
-    if (!o.data.empty() && o.pipeline.weights.empty() && p.model.name == "pointmlp-lite" &&
-        std::filesystem::exists(bundled("data/procedural40/pointmlp_lite_w8a8.h5")) &&
-        o.data == bundled("data/procedural40")) {
-        p.weights = io::load_weights_file(bundled("data/procedural40/pointmlp_lite_w8a8.h5"));
-        spdlog::info("weights: the bundled ones trained on it ({})", p.weights->file);
-    }
+    if (o.data == bundled_path("data/procedural40")) use_bundled_weights(p);
     const accuracy::LabelledClouds d = load_data(o, p);
     if (o.float_only) return run_float_only(o, p, d);
 
@@ -204,6 +198,9 @@ int run_pipeline(RunOptions o) {
         requantized = accuracy::requantize(p.model, *p.weights, pr, accuracy::calibrate(p.model, *p.weights, calib, p.hw.lfsr));
     }
     const graph::Graph g = build_graph(p, o.pipeline, requantized ? &*requantized : nullptr);
+    // Checked now, written at the end: a run never dies after minutes on a bad directory.
+    std::optional<StagedDirectory> dump;
+    if (!o.dump_dir.empty()) dump.emplace(o.dump_dir, check::kDumpManifest, "--dump-dir");
     report::RunSummary s;
     s.graph = &g;
     s.estimate = timing::estimate(g);
@@ -218,7 +215,9 @@ int run_pipeline(RunOptions o) {
         floats = requantized ? *requantized : reference_weights(p, &g);
         accuracy::EvaluationOptions eo;
         eo.threads = o.threads;
-        eo.with_float = !o.no_float;
+        // --functional is the fast bit-exact path: the float reference (as costly as the
+        // fixed-point run) only on request there.
+        eo.with_float = o.functional ? o.with_float && !o.no_float : !o.no_float;
         eo.compare_frames = o.compare_frames;
         eo.lfsr = p.hw.lfsr;
         evaluation = accuracy::evaluate(g, p.model, floats, d, eo);
@@ -234,10 +233,11 @@ int run_pipeline(RunOptions o) {
     if (o.functional) {
         s.mode = "functional";
         s.functional = accuracy_run ? evaluation.fixed : functional::run_functional(g, frames, o.threads);
-        if (!o.dump_dir.empty()) {
-            std::vector<kernels::Frame> streams;
-            functional::FunctionalPipeline(g).run_frame(frames[0], &streams);
-            write_stream_dumps(o.dump_dir, g, streams);
+        if (dump) {
+            std::vector<std::vector<kernels::Frame>> streams(frames.size());
+            functional::FunctionalPipeline pipeline(g);
+            for (std::size_t f = 0; f < frames.size(); ++f) pipeline.run_frame(frames[f], &streams[f]);
+            check::write_dump_directory(*dump, g, streams, "functional");
         }
         s.fifo_sizing = "no FIFOs in a functional run";
     } else {
@@ -250,7 +250,7 @@ int run_pipeline(RunOptions o) {
         so.frames = timed;
         so.clouds = &frames;
         so.vcd = vcd.get();
-        so.capture_frame0 = !o.dump_dir.empty();
+        so.capture_frames = dump ? timed : 0;
         so.max_cycles = o.max_cycles ? o.max_cycles
                                      : 20 * (s.estimate.latency_cycles + timed * s.estimate.cycles_per_frame) + 1000000;
         spdlog::info("simulating {} frames in SystemC", timed);
@@ -273,7 +273,7 @@ int run_pipeline(RunOptions o) {
         } else {
             s.fifo_sizing += " min depth: not searched (--no-fifo-search).";
         }
-        if (!o.dump_dir.empty()) write_stream_dumps(o.dump_dir, g, r.frame0_streams);
+        if (dump) check::write_dump_directory(*dump, g, r.captured_streams, "systemc");
         if (vcd) vcd->write(o.vcd);
         s.sim = std::move(r);
     }
@@ -303,6 +303,7 @@ int run_pipeline(RunOptions o) {
         }
         write_text_file(o.report, j.dump(2) + "\n");
     }
+    if (dump) dump->commit();
     report::print_run_report(std::cout, s);
     report::print_resources(std::cout, res, false);
     if (!sweep.empty()) report::print_sweep(std::cout, sweep);
@@ -329,6 +330,7 @@ void add_run_command(CLI::App& parent, CommandRun& run) {
     cmd->add_flag("--functional", o->functional, "bit-exact outputs only, no SystemC timing (fast)");
     cmd->add_flag("--float", o->float_only, "the float reference alone (e.g. the authors' Elite weights)");
     cmd->add_flag("--no-float", o->no_float, "skip the float reference beside the fixed-point run");
+    cmd->add_flag("--with-float", o->with_float, "with --functional: run the float reference beside it too");
     cmd->add_option("--precision", o->precision, "re-quantize the float weights and activations to W/A bits, e.g. 6/6");
     cmd->add_option("--sweep-precision", o->sweep, "run every W/A of this list (default list: " + std::string(kDefaultSweep) + ")")
         ->expected(0, 1)
@@ -339,10 +341,12 @@ void add_run_command(CLI::App& parent, CommandRun& run) {
     cmd->add_option("--compare-frames", o->compare_frames, "frames for the per-layer fixed-vs-float errors");
     cmd->add_option("--threads", o->threads, "worker threads of the accuracy run")->check(CLI::Range(1, 256));
     cmd->add_option("--report", o->report, "write the JSON report (docs/run-report.md) to this file");
-    cmd->add_option("--dump-dir", o->dump_dir, "write every stream of frame 0 as a hex dump into this directory");
+    cmd->add_option("--dump-dir", o->dump_dir, "write every stream of the first --frames frames as hex dumps: DIR/<frame>/<index>_<stage>_<port>.hex "
+                    "and DIR/manifest.json (docs/crosscheck.md)");
     cmd->add_option("--vcd", o->vcd, "write FIFO occupancy and stage states as a VCD trace");
     cmd->add_flag("!--no-fifo-search", o->fifo_search, "skip the search for each FIFO's smallest depth");
-    cmd->add_option("--max-cycles", o->max_cycles, "stop the simulation after this many cycles (0: automatic)");
+    cmd->add_option("--max-cycles", o->max_cycles, "stop the simulation after this many cycles (0: automatic)")
+        ->check(CLI::Range(std::uint64_t(0), std::uint64_t(1) << 50));
     cmd->callback([o, &run] {
         run = [o] { return run_pipeline(*o); };
     });

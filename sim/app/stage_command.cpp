@@ -54,7 +54,19 @@ int run_stage(const StageOptions& o) {
     }
     if (kind->has_out2) require_path(o.paths.out2, "--out2", o.kind);
     stage::StageParams params = stage::StageParams::load(o.params);
-    const stage::StageOutputs result = kind->run(params, o.paths);
+    stage::StageOutputs result;
+    try {
+        result = kind->run(params, o.paths);
+    } catch (const InputError& e) {
+        // The kernels' own checks (validate()) name the parameter and value but not the file
+        // they came from: name the kind and the parameter file where a message names no file.
+        const std::string msg = e.what();
+        bool names_a_file = false;
+        for (const std::string* p : {&o.params, &o.paths.in, &o.paths.in2, &o.paths.weights, &o.paths.bias})
+            if (!p->empty() && msg.find(*p) != std::string::npos) names_a_file = true;
+        if (names_a_file) throw;
+        throw InputError("stage " + o.kind + " (" + o.params + "): " + msg);
+    }
     fx::write_hex_dump(o.paths.out, result.out);
     if (kind->has_out2) fx::write_hex_dump(o.paths.out2, result.out2);
     std::cout << o.kind << ": " << result.frames << " frame(s), " << result.out.size() << " words -> " << o.paths.out;

@@ -1,5 +1,6 @@
 #include "fixed/hex_dump.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <vector>
 
@@ -24,19 +25,57 @@ std::string quoted_line(const std::string& line) {
     return "'" + shown + "'";
 }
 
+// std::getline with a bound: a line longer than `max_len` characters (a file with no line
+// breaks, a binary file) stops the read instead of growing `line` to the size of the file.
+// Returns false at the end of the input; sets `too_long` when the bound was hit.
+bool bounded_getline(std::istream& in, std::string& line, std::size_t max_len, bool& too_long) {
+    line.clear();
+    too_long = false;
+    std::streambuf* sb = in.rdbuf();
+    if (!sb) return false;
+    bool any = false;
+    while (true) {
+        const int c = sb->sbumpc();
+        if (c == std::char_traits<char>::eof()) {
+            in.setstate(std::ios::eofbit);
+            return any;
+        }
+        any = true;
+        if (c == '\n') return true;
+        if (line.size() >= max_len) {
+            too_long = true;
+            return true;
+        }
+        line.push_back((char)c);
+    }
+}
+
 }  // namespace
 
 PackedStream parse_hex_dump(std::istream& in, const std::string& name, int lanes, int lane_bits,
                             bool allow_empty) {
-    PackedStream stream(lanes, lane_bits);
+    PackedStream stream;
+    try {
+        stream = PackedStream(lanes, lane_bits);
+    } catch (const InputError& e) {
+        throw InputError(name + ": " + e.what());
+    }
     const int word_bits = stream.word_bits();
     const int max_digits = (word_bits + 3) / 4;
     std::string line;
     std::size_t line_no = 0;
     std::size_t pending_blank = 0;  // blank lines seen since the last word
     std::vector<std::uint64_t> limbs((std::size_t)stream.limbs_per_word());
-    while (std::getline(in, line)) {
+    // The longest sensible line: the digits, a 0x prefix, padding zeros and blanks.
+    const std::size_t max_line = (std::size_t)max_digits + 4096;
+    bool too_long = false;
+    while (bounded_getline(in, line, max_line, too_long)) {
         ++line_no;
+        if (too_long)
+            throw InputError(name + ":" + std::to_string(line_no) + ": line " + quoted_line(line) + " is longer than " +
+                             std::to_string(max_line) + " characters, expected one hex word of at most " +
+                             std::to_string(max_digits) + " digits a line (" + std::to_string(lanes) + " lanes x " +
+                             std::to_string(lane_bits) + " bits)");
         if (!line.empty() && line.back() == '\r') line.pop_back();
         std::size_t b = line.find_first_not_of(" \t");
         std::size_t e = line.find_last_not_of(" \t");
@@ -81,6 +120,9 @@ PackedStream parse_hex_dump(std::istream& in, const std::string& name, int lanes
 }
 
 PackedStream read_hex_dump(const std::string& path, int lanes, int lane_bits, bool allow_empty) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(path + ": is a directory, expected a hex dump file (one word a line)");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open the dump file for reading");
     return parse_hex_dump(in, path, lanes, lane_bits, allow_empty);

@@ -17,9 +17,13 @@ inline std::uint64_t low_mask(int bits) {
 PackedStream::PackedStream(int lanes, int lane_bits) : lanes_(lanes), lane_bits_(lane_bits) {
     if (lane_bits < 1 || lane_bits > 64)
         throw_bad_value("stream lane width", std::to_string(lane_bits), "1..64 bits");
-    if (lanes < 1 || (long long)lanes * lane_bits > kMaxWordBits)
-        throw_bad_value("stream lanes", std::to_string(lanes),
-                        "at least 1 and at most " + std::to_string(kMaxWordBits) + " bits a word");
+    if (lanes < 1)
+        throw_bad_value("stream lanes", std::to_string(lanes), "at least 1 lane a word");
+    if ((long long)lanes * lane_bits > kMaxWordBits)
+        throw_bad_value("stream word width (lanes x lane bits)",
+                        std::to_string(lanes) + " x " + std::to_string(lane_bits) + " = " +
+                            std::to_string((long long)lanes * lane_bits) + " bits",
+                        "at most " + std::to_string(kMaxWordBits) + " bits a word");
     limbs_ = (lanes * lane_bits + 63) / 64;
 }
 

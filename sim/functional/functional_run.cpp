@@ -17,28 +17,68 @@ FrameResult FunctionalPipeline::run_frame(const Frame& points, std::vector<Frame
     if (points.size() != (std::size_t)g_.points * 3)
         throw InputError("cloud has " + std::to_string(points.size() / 3) + " points, the model expects " +
                          std::to_string(g_.points));
-    std::vector<Frame> values(g_.channels.size());
-    values[g_.input_channel] = points;
+    // values_ and pool_ live across frames: a stream's buffer, once its consumer has run,
+    // goes back to the pool and becomes a later stage's output, so a warm pipeline reuses
+    // the same few buffers every frame (no allocation, no first-touch page faults) and holds
+    // only the live streams. The bits do not depend on which buffer a stage gets (kernels
+    // overwrite their outputs).
+    std::vector<Frame>& values = values_;
+    values.resize(g_.channels.size());
+    for (auto& v : values)
+        if (v.capacity()) {
+            pool_.push_back(std::move(v));
+            v = Frame();
+        }
+    values[g_.input_channel].assign(points.begin(), points.end());
     FrameResult r;
     r.counters.resize(g_.stages.size());
     for (std::size_t i = 0; i < g_.stages.size(); ++i) {
         const auto& s = g_.stages[i];
-        std::array<const Frame*, 2> in{nullptr, nullptr};
-        for (std::size_t p = 0; p < s.inputs.size(); ++p) in[p] = &values[s.inputs[p]];
         std::array<Frame, 2> out;
-        kernels_[i]->run(in, out, r.counters[i]);
+        for (std::size_t p = 0; p < s.outputs.size() && p < 2; ++p) {
+            if (pool_.empty()) break;
+            // Best fit by size: the smallest buffer already holding the values this output
+            // will have (a resize to a smaller size writes nothing), else the largest one.
+            const int c = s.outputs[p];
+            const std::size_t need =
+                c >= 0 ? (std::size_t)(g_.channels[c].tokens_per_frame * (std::uint64_t)g_.channels[c].values_per_token)
+                       : 0;
+            std::size_t best = 0;
+            for (std::size_t k = 1; k < pool_.size(); ++k) {
+                const std::size_t a = pool_[k].size(), b = pool_[best].size();
+                if (b >= need ? (a >= need && a < b) : a > b) best = k;
+            }
+            out[p].swap(pool_[best]);
+            pool_[best].swap(pool_.back());
+            pool_.pop_back();
+        }
+        // Without `streams`, a stage's inputs are read by nobody after it (one consumer a
+        // channel; the scores are kept for the result): it may consume them.
+        bool owned = !streams;
+        for (int c : s.inputs) owned = owned && c != g_.score_channel;
+        if (owned) {
+            std::array<Frame, 2> in;
+            for (std::size_t p = 0; p < s.inputs.size(); ++p) in[p].swap(values[s.inputs[p]]);
+            kernels_[i]->run_owned(in, out, r.counters[i]);
+            for (auto& f : in)
+                if (f.capacity()) pool_.push_back(std::move(f));
+        } else {
+            std::array<const Frame*, 2> in{nullptr, nullptr};
+            for (std::size_t p = 0; p < s.inputs.size(); ++p) in[p] = &values[s.inputs[p]];
+            kernels_[i]->run(in, out, r.counters[i]);
+        }
         Grouping gr;
         if (kernels_[i]->last_grouping(gr.sampled, gr.neighbours)) r.grouping.push_back(std::move(gr));
-        for (std::size_t p = 0; p < s.outputs.size(); ++p)
-            if (s.outputs[p] >= 0) values[s.outputs[p]] = std::move(out[p]);
-        // Inputs nobody reads again can go: keeps the memory of a frame to a few streams.
-        if (!streams)
-            for (std::size_t p = 0; p < s.inputs.size(); ++p)
-                if (s.inputs[p] != g_.score_channel) Frame().swap(values[s.inputs[p]]);
+        for (std::size_t p = 0; p < s.outputs.size(); ++p) {
+            if (s.outputs[p] >= 0) values[s.outputs[p]].swap(out[p]);
+            // A discarded output, or the channel's old buffer. Pooled buffers keep their size
+            // too: a kernel's resize() to a size they already have then writes no zeros.
+            if (out[p].capacity()) pool_.push_back(std::move(out[p]));
+        }
     }
     r.scores = values[g_.score_channel];
     r.predicted = values[g_.output_channel].empty() ? -1 : values[g_.output_channel][0];
-    if (streams) *streams = std::move(values);
+    if (streams) *streams = values;
     return r;
 }
 

@@ -32,6 +32,8 @@ public:
 private:
     const graph::Graph& g_;
     std::vector<std::unique_ptr<StageKernel>> kernels_;
+    std::vector<Frame> values_;  // the streams of the frame being run, by channel id
+    std::vector<Frame> pool_;    // spare buffers (capacity kept), reused by later stages
 };
 
 // All clouds, over `threads` worker threads (one FunctionalPipeline each); results in order.

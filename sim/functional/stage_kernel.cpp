@@ -31,8 +31,12 @@ namespace {
 class SplitKernel final : public StageKernel {
 public:
     void run(const std::array<const Frame*, 2>& in, std::array<Frame, 2>& out, StageCounters&) override {
-        out[0] = *in[0];
-        out[1] = *in[0];
+        out[0].assign(in[0]->begin(), in[0]->end());
+        out[1].assign(in[0]->begin(), in[0]->end());
+    }
+    void run_owned(std::array<Frame, 2>& in, std::array<Frame, 2>& out, StageCounters&) override {
+        out[0].assign(in[0].begin(), in[0].end());
+        out[1].swap(in[0]);
     }
 };
 
@@ -54,7 +58,7 @@ public:
     explicit ReluKernel(const graph::StageNode& n) : cfg_(std::get<kernels::ReluConfig>(n.config)) {}
     void run(const std::array<const Frame*, 2>& in, std::array<Frame, 2>& out, StageCounters& c) override {
         kernels::ReluCounters r;
-        out[0] = kernels::relu(cfg_, *in[0], &r);
+        kernels::relu(cfg_, *in[0], out[0], &r);
         c.add(r.overflows());
     }
 
@@ -67,7 +71,7 @@ public:
     explicit MaxPoolKernel(const graph::StageNode& n) : cfg_(std::get<kernels::MaxPoolConfig>(n.config)) {}
     void run(const std::array<const Frame*, 2>& in, std::array<Frame, 2>& out, StageCounters& c) override {
         kernels::MaxPoolCounters m;
-        out[0] = kernels::maxpool_windowed(cfg_, *in[0], &m);
+        kernels::maxpool_windowed(cfg_, *in[0], out[0], &m);
         c.add(m.overflows());
     }
 
@@ -92,10 +96,21 @@ class DwcKernel final : public StageKernel {
 public:
     explicit DwcKernel(const graph::StageNode& n) : cfg_(std::get<kernels::DwcConfig>(n.config)) {}
     void run(const std::array<const Frame*, 2>& in, std::array<Frame, 2>& out, StageCounters&) override {
-        out[0] = kernels::dwc(cfg_, *in[0]);
+        check(*in[0]);
+        out[0].assign(in[0]->begin(), in[0]->end());
+    }
+    void run_owned(std::array<Frame, 2>& in, std::array<Frame, 2>& out, StageCounters&) override {
+        // The pipeline's path: the shape is checked here, the raws by the consumer, which
+        // reads this channel's format and checks its input raws itself (every kind but split
+        // and dwc does) — one pass over the frame instead of two.
+        cfg_.validate();
+        kernels::items_of(in[0].size(), (std::size_t)cfg_.channels, "dwc input", "pixel");
+        out[0].swap(in[0]);
     }
 
 private:
+    // kernels::dwc's checks (the values pass unchanged: a DWC only regroups lanes).
+    void check(const Frame& in) const { (void)kernels::dwc_check(cfg_, in); }
     kernels::DwcConfig cfg_;
 };
 
@@ -103,23 +118,24 @@ class GrouperStageKernel final : public StageKernel {
 public:
     explicit GrouperStageKernel(const graph::StageNode& n) : kernel_(std::get<kernels::GrouperConfig>(n.config)) {}
     void run(const std::array<const Frame*, 2>& in, std::array<Frame, 2>& out, StageCounters& c) override {
-        kernels::GrouperResult r = kernel_.run_frame(*in[0], *in[1]);
-        out[0] = std::move(r.new_xyz);
-        out[1] = std::move(r.new_points);
-        c.add(r.counters.overflows());
-        c.add_hazards(r.counters.hazards());
-        sampled_ = std::move(r.sampled);
-        neighbours_ = std::move(r.neighbours);
+        // r_ keeps the buffers between frames: swapping with out hands this frame's
+        // results on and takes the (recycled) out buffers for the next frame.
+        r_.new_points.swap(out[1]);
+        kernel_.run_frame(*in[0], *in[1], r_);
+        out[0].swap(r_.new_xyz);
+        out[1].swap(r_.new_points);
+        c.add(r_.counters.overflows());
+        c.add_hazards(r_.counters.hazards());
     }
     bool last_grouping(std::vector<std::int64_t>& sampled, std::vector<std::int64_t>& neighbours) const override {
-        sampled = sampled_;
-        neighbours = neighbours_;
+        sampled = r_.sampled;
+        neighbours = r_.neighbours;
         return true;
     }
 
 private:
     kernels::GrouperKernel kernel_;
-    std::vector<std::int64_t> sampled_, neighbours_;
+    kernels::GrouperResult r_;
 };
 
 class LabelSelectKernel final : public StageKernel {

@@ -32,7 +32,14 @@ public:
     // in[p]: whole pixels read on input port p since the last call (nullptr for an unused
     // port); fills out[p] with the pixels this produces. Pixel-wise kinds accept any number
     // of pixels; windowed kinds whole windows; the grouper a whole frame.
+    // out[p] may arrive holding a recycled buffer: kernels resize/overwrite it (reusing its
+    // capacity, so that a warm pipeline allocates nothing a frame), never append to it.
     virtual void run(const std::array<const Frame*, 2>& in, std::array<Frame, 2>& out, StageCounters& counters) = 0;
+    // The same when the caller gives up the inputs (it reads them no more): kinds that pass
+    // values through unchanged (split, dwc) move them instead of copying. Same bits.
+    virtual void run_owned(std::array<Frame, 2>& in, std::array<Frame, 2>& out, StageCounters& counters) {
+        run({&in[0], &in[1]}, out, counters);
+    }
     // Groupers: the sampled centers and neighbours of the last frame (for the float
     // reference, which must see the same groups). Others: false.
     virtual bool last_grouping(std::vector<std::int64_t>& sampled, std::vector<std::int64_t>& neighbours) const {

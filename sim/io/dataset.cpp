@@ -163,10 +163,13 @@ std::string type_text(const H5::DataType& t) {
     }
 }
 
-std::vector<std::string> member_names(const H5::H5File& f) {
-    std::vector<std::string> names;
-    for (hsize_t i = 0; i < f.getNumObjs(); ++i) names.push_back(f.getObjnameByIdx(i));
-    return names;
+// "a, b, c" — the first 20 members of the root group, for error messages.
+std::string member_list(const H5::H5File& f) {
+    const hsize_t n = f.getNumObjs();
+    std::string found;
+    for (hsize_t i = 0; i < n && i < 20; ++i) found += (found.empty() ? "" : ", ") + f.getObjnameByIdx(i);
+    if (n > 20) found += ", ... (" + std::to_string(n) + " in all)";
+    return found;
 }
 
 struct FileContext {
@@ -178,8 +181,7 @@ struct FileContext {
 
 H5::DataSet open_dataset(const H5::H5File& f, const FileContext& ctx, const std::string& name) {
     if (!f.nameExists(name)) {
-        std::string found;
-        for (const auto& n : member_names(f)) found += (found.empty() ? "" : ", ") + n;
+        const std::string found = member_list(f);
         throw InputError(ctx.file + ": no dataset '" + name + "' (the file has: " + (found.empty() ? "nothing" : found) +
                          "); expected the ModelNet40 layout (data, label[, normal]) or ScanObjectNN's "
                          "(data, label[, mask])");
@@ -202,13 +204,14 @@ struct FileReadState {
     std::string max_label_file;
 };
 
+std::string read_open_file(const H5::H5File& f, const std::string& file, const DatasetOptions& o, Dataset& out,
+                           FileReadState& st);
+
 // Reads one file into `out` (appending); returns its layout.
 std::string read_file(const std::string& file, const DatasetOptions& o, Dataset& out, FileReadState& st) {
     std::error_code ec;
     if (!fs::exists(file, ec)) throw InputError(file + ": no such data file");
     if (fs::is_directory(file, ec)) throw InputError(file + ": is a directory, expected an HDF5 data file");
-    const FileContext ctx{file};
-    std::string layout;
     try {
         bool is_hdf5 = false;
         try {
@@ -229,6 +232,30 @@ std::string read_file(const std::string& file, const DatasetOptions& o, Dataset&
             throw InputError(file + ": cannot open this HDF5 file, it is truncated or damaged (HDF5: " + hdf5_detail(e) +
                              ")");
         }
+        return read_open_file(f, file, o, out, st);
+    } catch (const H5::Exception& e) {
+        throw InputError(file + ": cannot read the data (the file may be truncated or damaged; HDF5: " +
+                         hdf5_detail(e) + ")");
+    }
+}
+
+// Whether a dataset has storage at all: one that was declared but never written reads as
+// its fill value everywhere (a huge all-zero data set from a tiny file).
+bool never_written(const H5::DataSet& ds) {
+    H5D_space_status_t status = H5D_SPACE_STATUS_ERROR;
+    if (H5Dget_space_status(ds.getId(), &status) < 0) {
+        hdf5_reason();
+        return false;
+    }
+    return status == H5D_SPACE_STATUS_NOT_ALLOCATED;
+}
+
+// Reads the clouds of one open file into `out` (appending); returns its layout.
+std::string read_open_file(const H5::H5File& f, const std::string& file, const DatasetOptions& o, Dataset& out,
+                           FileReadState& st) {
+    const FileContext ctx{file};
+    std::string layout;
+    {
         layout = f.nameExists("mask") ? "scanobjectnn" : "modelnet40";
 
         // data: float [B, P, 3]
@@ -240,8 +267,17 @@ std::string read_file(const std::string& file, const DatasetOptions& o, Dataset&
         if (dt.getClass() != H5T_FLOAT)
             ctx.fail("data", "has " + type_text(dt) + " elements, expected float32 (or float64) coordinates");
         const hsize_t B = dd[0], P = dd[1];
+        if (B > kMaxCloudsPerDataFile)
+            ctx.fail("data", "has shape " + dims_text(dd) + ": " + std::to_string(B) + " clouds, expected at most " +
+                                 std::to_string(kMaxCloudsPerDataFile) + " a file");
+        if (P > kMaxPointsPerCloud)
+            ctx.fail("data", "has shape " + dims_text(dd) + ": " + std::to_string(P) + " points a cloud, expected at most " +
+                                 std::to_string(kMaxPointsPerCloud));
         if (P < (hsize_t)o.points)
             ctx.fail("data", "has " + std::to_string(P) + " points a cloud, the model needs " + std::to_string(o.points));
+        if (B > 0 && never_written(data))
+            ctx.fail("data", "has shape " + dims_text(dd) + " but no stored values (declared, never written), expected " +
+                                 "the coordinates");
 
         // label: integer [B] or [B, 1]
         H5::DataSet label = open_dataset(f, ctx, "label");
@@ -255,7 +291,21 @@ std::string read_file(const std::string& file, const DatasetOptions& o, Dataset&
             ctx.fail("label", "has " + std::to_string(ld[0]) + " labels, but 'data' has " + std::to_string(B) +
                                   " clouds (shape " + dims_text(dd) + ")");
 
+        if (B > 0 && never_written(label))
+            ctx.fail("label", "has shape " + dims_text(ld) + " but no stored values (declared, never written), expected " +
+                                  "the class indices");
         const hsize_t take = std::min<hsize_t>(B, st.wanted);
+        // Bounded work and memory: the coordinates read from this file and those kept in all.
+        if ((double)take * (double)P * 3 > (double)kMaxDatasetValues)
+            ctx.fail("data", "has shape " + dims_text(dd) + ": reading " + std::to_string(take) + " clouds of " +
+                                 std::to_string(P) + " points is more than the " + std::to_string(kMaxDatasetValues) +
+                                 " coordinates a run reads; expected fewer clouds (use --limit)");
+        const hsize_t kept = (hsize_t)out.clouds.size() + take;
+        if (kept * (hsize_t)o.points * 3 > kMaxDatasetValues)
+            ctx.fail("data", "would bring the data set to " + std::to_string(kept) + " clouds of " +
+                                 std::to_string(o.points) + " points, more than the " +
+                                 std::to_string(kMaxDatasetValues) + " coordinates a run holds; expected fewer " +
+                                 "clouds (use --limit)");
         std::vector<long long> labels((std::size_t)B);
         if (B > 0) label.read(labels.data(), H5::PredType::NATIVE_LLONG);
         for (hsize_t i = 0; i < take; ++i) {
@@ -310,9 +360,6 @@ std::string read_file(const std::string& file, const DatasetOptions& o, Dataset&
             }
         }
         st.wanted -= take;
-    } catch (const H5::Exception& e) {
-        throw InputError(file + ": cannot read the data (the file may be truncated or damaged; HDF5: " +
-                         hdf5_detail(e) + ")");
     }
     return layout;
 }
@@ -356,14 +403,56 @@ std::string Dataset::describe() const {
     return s + ")";
 }
 
-Dataset load_dataset(const std::string& path, const DatasetOptions& options) {
-    silence_hdf5();
+namespace {
+void check_options(const DatasetOptions& options) {
     if (options.points <= 0)
         throw_bad_value("dataset option points", std::to_string(options.points), "at least 1 point a cloud");
     if (options.classes <= 0)
         throw_bad_value("dataset option classes", std::to_string(options.classes), "at least 1 class");
     if (options.selection != "first" && options.selection != "random")
         throw_bad_value("dataset option selection", options.selection, "'first' or 'random'");
+    if (options.points > (int)kMaxPointsPerCloud)
+        throw_bad_value("dataset option points", std::to_string(options.points),
+                        "at most " + std::to_string(kMaxPointsPerCloud) + " points a cloud");
+}
+}  // namespace
+
+Dataset load_dataset_image(const void* image, std::size_t size, const std::string& name,
+                           const DatasetOptions& options) {
+    silence_hdf5();
+    check_options(options);
+    Dataset ds;
+    ds.source = name;
+    ds.selection = options.selection;
+    ds.points = options.points;
+    ds.seed = options.seed;
+    FileReadState st{options.limit == 0 ? std::numeric_limits<std::size_t>::max() : options.limit, -1, {}};
+    try {
+        H5::FileAccPropList fapl;
+        fapl.setCore(1 << 16, false);
+        if (size == 0 || H5Pset_file_image(fapl.getId(), const_cast<void*>(image), size) < 0)
+            throw InputError(name + ": not an HDF5 file (" + std::to_string(size) + " bytes)");
+        H5::H5File f;
+        try {
+            f = H5::H5File(name, H5F_ACC_RDONLY, H5::FileCreatPropList::DEFAULT, fapl);
+        } catch (const H5::Exception& e) {
+            throw InputError(name + ": cannot open this HDF5 file, it is not HDF5, truncated or damaged (HDF5: " +
+                             hdf5_detail(e) + ")");
+        }
+        ds.layout = read_open_file(f, name, options, ds, st);
+    } catch (const H5::Exception& e) {
+        throw InputError(name + ": cannot read the data (the file may be truncated or damaged; HDF5: " +
+                         hdf5_detail(e) + ")");
+    }
+    ds.files.push_back(name);
+    if (ds.clouds.empty()) throw InputError(name + ": no clouds (the data set is empty)");
+    for (int i = 0; i < options.classes; ++i) ds.class_names.push_back("class" + std::to_string(i));
+    return ds;
+}
+
+Dataset load_dataset(const std::string& path, const DatasetOptions& options) {
+    silence_hdf5();
+    check_options(options);
 
     const Source src = resolve(path);
     Dataset ds;

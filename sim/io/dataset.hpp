@@ -12,6 +12,14 @@
 
 namespace hls4pc::io {
 
+// Limits every file is checked against before anything is allocated (docs/robustness.md):
+// ModelNet40's test split is 2468 clouds of 2048 points, ScanObjectNN's 2882 of 2048.
+inline constexpr unsigned long long kMaxCloudsPerDataFile = 1000000;
+inline constexpr unsigned long long kMaxPointsPerCloud = 1000000;
+// Coordinates (clouds x points x 3) one file may make a run read, and a loaded data set
+// hold (4 GiB of float): 70 times ModelNet40's test split.
+inline constexpr unsigned long long kMaxDatasetValues = 1ull << 30;
+
 struct DatasetOptions {
     int points = 512;                 // points a cloud the model needs
     std::string selection = "first";  // "first": the first `points`; "random": a seeded subsample
@@ -42,6 +50,11 @@ struct Dataset {
 // else all ply_data_test*.h5, else all *.h5, sorted); or a glob(3) pattern (sorted).
 // shape_names.txt is looked for beside the files, then beside the list file.
 Dataset load_dataset(const std::string& path, const DatasetOptions& options);
+
+// One HDF5 file image in memory (the same checks; no list files, no shape_names.txt: class
+// names are "class<i>"). `name` is what errors quote. For tests and the fuzz target.
+Dataset load_dataset_image(const void* image, std::size_t size, const std::string& name,
+                           const DatasetOptions& options);
 
 // The subsample `selection == "random"` takes of cloud `cloud_index` (its place in the
 // loaded order): `points` indices in [0, available), increasing, without repetition.

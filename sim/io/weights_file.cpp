@@ -2,6 +2,7 @@
 
 #include <H5Cpp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <unistd.h>
@@ -25,6 +26,11 @@ std::string read_string_attr(const H5::H5Object& obj, const std::string& name, c
     if (!obj.attrExists(name)) fail(file, where, "missing attribute '" + name + "'");
     H5::Attribute a = obj.openAttribute(name);
     if (a.getTypeClass() != H5T_STRING) fail(file, where, "attribute '" + name + "' is not a string");
+    // One string, not an array of them (HDF5's C++ read of a variable-length string array
+    // into one std::string would write past its buffer).
+    if (a.getSpace().getSimpleExtentNpoints() != 1)
+        fail(file, where, "attribute '" + name + "' holds " + std::to_string(a.getSpace().getSimpleExtentNpoints()) +
+                              " strings, expected one");
     std::string s;
     a.read(a.getStrType(), s);
     return s;
@@ -44,46 +50,82 @@ fx::Format parse_format(const std::string& text, const std::string& file, const 
     }
 }
 
-std::vector<hsize_t> dims_of(const H5::DataSet& d) {
-    H5::DataSpace s = d.getSpace();
-    std::vector<hsize_t> dims((std::size_t)s.getSimpleExtentNdims());
-    s.getSimpleExtentDims(dims.data());
-    return dims;
-}
-
 std::string dims_text(const std::vector<hsize_t>& d) {
     std::string s = "[";
     for (std::size_t i = 0; i < d.size(); ++i) s += (i ? ", " : "") + std::to_string(d[i]);
     return s + "]";
 }
 
+std::vector<hsize_t> dims_of(const H5::DataSet& d) {
+    H5::DataSpace s = d.getSpace();
+    if (!s.isSimple()) return {};
+    const int n = s.getSimpleExtentNdims();
+    std::vector<hsize_t> dims((std::size_t)std::max(n, 0));
+    if (!dims.empty()) s.getSimpleExtentDims(dims.data());
+    return dims;
+}
+
+// Whether a dataset was declared but never written (it would read as its fill value).
+bool never_written(const H5::DataSet& d) {
+    H5D_space_status_t status = H5D_SPACE_STATUS_ERROR;
+    if (H5Dget_space_status(d.getId(), &status) < 0) return false;
+    return status == H5D_SPACE_STATUS_NOT_ALLOCATED;
+}
+
+// Elements of a dataset of these dims, checked against kMaxWeightsPerDataset before
+// anything is allocated.
+std::size_t checked_elements(const std::vector<hsize_t>& dims, const std::string& file, const std::string& where) {
+    unsigned long long n = 1;
+    for (auto x : dims) {
+        if (x > kMaxWeightsPerDataset || (n *= x) > kMaxWeightsPerDataset)
+            fail(file, where, "shape " + dims_text(dims) + " is more than " + std::to_string(kMaxWeightsPerDataset) +
+                                  " values, expected a layer's weights");
+    }
+    return (std::size_t)n;
+}
+
+// Opens `name` in `g`, an InputError unless it is a dataset.
+H5::DataSet open_dataset(const H5::Group& g, const std::string& name, const std::string& file, const std::string& where) {
+    if (!g.nameExists(name)) fail(file, where + "/" + name, "missing dataset");
+    if (g.childObjType(name) != H5O_TYPE_DATASET) fail(file, where + "/" + name, "is not a dataset (a group?)");
+    return g.openDataSet(name);
+}
+
+// Opens `name` in `g`, an InputError unless it is a group.
+H5::Group open_group(const H5::Group& g, const std::string& name, const std::string& file, const std::string& where) {
+    if (g.childObjType(name) != H5O_TYPE_GROUP) fail(file, where, "is not a group, expected one group a layer or stage");
+    return g.openGroup(name);
+}
+
 std::vector<std::int64_t> read_ints(const H5::Group& g, const std::string& name, const std::vector<hsize_t>& shape,
                                     const std::string& file, const std::string& where) {
-    if (!g.nameExists(name)) fail(file, where + "/" + name, "missing dataset");
-    H5::DataSet d = g.openDataSet(name);
+    H5::DataSet d = open_dataset(g, name, file, where);
     if (d.getTypeClass() != H5T_INTEGER) fail(file, where + "/" + name, "expected an integer dataset (raws)");
     const auto dims = dims_of(d);
     if (dims != shape)
         fail(file, where + "/" + name, "shape " + dims_text(dims) + ", expected " + dims_text(shape));
-    std::vector<std::int64_t> v;
-    std::size_t n = 1;
-    for (auto x : dims) n *= x;
-    v.resize(n);
-    d.read(v.data(), H5::PredType::NATIVE_INT64);
+    const std::size_t n = checked_elements(dims, file, where + "/" + name);
+    if (n > 0 && never_written(d))
+        fail(file, where + "/" + name, "shape " + dims_text(dims) + " but no stored values (declared, never written)");
+    std::vector<std::int64_t> v(n);
+    if (n > 0) d.read(v.data(), H5::PredType::NATIVE_INT64);
     return v;
 }
 
 std::vector<float> read_floats(const H5::Group& g, const std::string& name, const std::vector<hsize_t>& shape,
                                const std::string& file, const std::string& where) {
-    H5::DataSet d = g.openDataSet(name);
+    H5::DataSet d = open_dataset(g, name, file, where);
     if (d.getTypeClass() != H5T_FLOAT) fail(file, where + "/" + name, "expected a float dataset");
     const auto dims = dims_of(d);
     if (!shape.empty() && dims != shape)
         fail(file, where + "/" + name, "shape " + dims_text(dims) + ", expected " + dims_text(shape));
-    std::size_t n = 1;
-    for (auto x : dims) n *= x;
+    if (shape.empty() && dims.size() != 1)
+        fail(file, where + "/" + name, "shape " + dims_text(dims) + ", expected one dimension [D]");
+    const std::size_t n = checked_elements(dims, file, where + "/" + name);
+    if (n > 0 && never_written(d))
+        fail(file, where + "/" + name, "shape " + dims_text(dims) + " but no stored values (declared, never written)");
     std::vector<float> v(n);
-    d.read(v.data(), H5::PredType::NATIVE_FLOAT);
+    if (n > 0) d.read(v.data(), H5::PredType::NATIVE_FLOAT);
     for (std::size_t i = 0; i < n; ++i)
         if (!std::isfinite(v[i])) fail(file, where + "/" + name, "element " + std::to_string(i) + " is not finite");
     return v;
@@ -117,11 +159,11 @@ WeightsFile load_weights_file(const std::string& path) {
         if (auto pf = optional_string_attr(root, "point_format", path, "/"))
             w.point_format = parse_format(*pf, path, "attribute 'point_format'");
         if (!root.nameExists("layers")) fail(path, "/layers", "missing group");
-        H5::Group layers = f.openGroup("/layers");
+        H5::Group layers = open_group(root, "layers", path, "/layers");
         for (hsize_t i = 0; i < layers.getNumObjs(); ++i) {
             const std::string name = layers.getObjnameByIdx(i);
             const std::string where = "/layers/" + name;
-            H5::Group g = layers.openGroup(name);
+            H5::Group g = open_group(layers, name, path, where);
             LayerWeights l;
             l.weight_format = parse_format(read_string_attr(g, "weight_format", path, where), path,
                                            where + " attribute 'weight_format'");
@@ -135,9 +177,9 @@ WeightsFile load_weights_file(const std::string& path) {
             l.mul_format = opt("mul_format");
             l.acc_format = opt("acc_format");
             l.output_format = opt("output_format");
-            if (!g.nameExists("weight")) fail(path, where + "/weight", "missing dataset");
-            const auto wd = dims_of(g.openDataSet("weight"));
+            const auto wd = dims_of(open_dataset(g, "weight", path, where));
             if (wd.size() != 2) fail(path, where + "/weight", "shape " + dims_text(wd) + ", expected [C_out, C_in]");
+            checked_elements(wd, path, where + "/weight");
             l.out_channels = (int)wd[0];
             l.in_channels = (int)wd[1];
             l.weight = read_ints(g, "weight", wd, path, where);
@@ -149,10 +191,10 @@ WeightsFile load_weights_file(const std::string& path) {
             w.layers[name] = std::move(l);
         }
         if (root.nameExists("geo")) {
-            H5::Group geo = f.openGroup("/geo");
+            H5::Group geo = open_group(root, "geo", path, "/geo");
             for (hsize_t i = 0; i < geo.getNumObjs(); ++i) {
                 const std::string name = geo.getObjnameByIdx(i);
-                H5::Group g = geo.openGroup(name);
+                H5::Group g = open_group(geo, name, path, "/geo/" + name);
                 GeoAffine a;
                 for (const char* d : {"alpha", "beta"})
                     if (!g.nameExists(d)) fail(path, "/geo/" + name + "/" + d, "missing dataset");

@@ -39,6 +39,10 @@ struct WeightsFile {
     std::map<std::string, GeoAffine> geo;        // by stage name
 };
 
+// Values one dataset of a weights file may hold (checked before anything is allocated):
+// 64 Mi, far above any layer of the models here (512 x 256).
+inline constexpr unsigned long long kMaxWeightsPerDataset = 1ull << 26;
+
 // Throws InputError naming the file, the dataset or attribute, and what is wrong.
 WeightsFile load_weights_file(const std::string& path);
 // Atomic: the file appears complete or not at all.

@@ -1,7 +1,10 @@
 #include "io/yaml_config.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+
+#include <yaml-cpp/depthguard.h>
 
 #include "util/error.hpp"
 
@@ -13,15 +16,88 @@ std::string join_path(const std::string& path, const std::string& key) {
 }
 }  // namespace
 
+namespace {
+
+// Checks what yaml-cpp accepts but a config must not contain, before any reader walks the
+// tree: map keys that are not single values (yaml-cpp throws on converting them later) and
+// keys given twice (yaml-cpp keeps both and a reader would see only one). Aliases share
+// nodes, so a tree can be exponentially larger than its text ("billion laughs"): the walk
+// counts visits and gives up at kMaxConfigNodes.
+constexpr std::size_t kMaxConfigNodes = 1000000;
+
+void check_tree(const YAML::Node& n, const std::string& name, const std::string& path, std::size_t& visits) {
+    if (++visits > kMaxConfigNodes)
+        throw InputError(name + ": more than " + std::to_string(kMaxConfigNodes) +
+                         " values (through aliases?), expected a configuration file");
+    const auto where = [&](const std::string& p) { return name + ": field '" + (p.empty() ? "(top level)" : p) + "'"; };
+    if (n.IsMap()) {
+        std::set<std::string> seen;
+        for (const auto& kv : n) {
+            if (kv.first.IsNull() || (kv.first.IsScalar() && kv.first.Scalar().empty()))
+                throw InputError(where(path) + ": has an empty key (line " + std::to_string(kv.first.Mark().line + 1) +
+                                 "), expected field names");
+            if (!kv.first.IsScalar())
+                throw InputError(where(path) + ": has a key that is not a single value (a list or map as a key, line " +
+                                 std::to_string(kv.first.Mark().line + 1) + "), expected field names");
+            const std::string key = kv.first.Scalar();
+            if (!seen.insert(key).second)
+                throw InputError(where(join_path(path, key)) + ": given twice (line " +
+                                 std::to_string(kv.first.Mark().line + 1) + "), expected each field once");
+            check_tree(kv.second, name, join_path(path, key), visits);
+        }
+    } else if (n.IsSequence()) {
+        for (std::size_t i = 0; i < n.size(); ++i) check_tree(n[i], name, path + "[" + std::to_string(i) + "]", visits);
+    }
+}
+
+}  // namespace
+
 ConfigNode ConfigNode::load(const std::string& path) {
-    std::ifstream in(path);
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(path + ": is a directory, expected a YAML or JSON configuration file");
+    std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open the configuration file");
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec && size > kMaxConfigBytes)
+        throw InputError(path + ": " + std::to_string(size) + " bytes, expected a configuration file of at most " +
+                         std::to_string(kMaxConfigBytes) + " bytes");
+    // Read at most one byte more than the limit: a device or pipe (/dev/zero) has no size.
+    std::string text;
     try {
-        YAML::Node root = YAML::LoadFile(path);
-        if (!root.IsMap()) throw InputError(path + ": expected a map of fields at the top level");
-        return ConfigNode(root, path, "");
+        char buf[1 << 16];
+        while (text.size() <= kMaxConfigBytes && in.read(buf, sizeof buf).gcount() > 0) {
+            text.append(buf, (std::size_t)in.gcount());
+            if (!in) break;
+        }
+    } catch (const std::exception& e) {
+        throw InputError(path + ": cannot read the configuration file (" + e.what() + ")");
+    }
+    if (in.bad()) throw InputError(path + ": cannot read the configuration file");
+    if (text.size() > kMaxConfigBytes)
+        throw InputError(path + ": more than " + std::to_string(kMaxConfigBytes) +
+                         " bytes, expected a configuration file of at most " + std::to_string(kMaxConfigBytes) + " bytes");
+    return parse(text, path);
+}
+
+ConfigNode ConfigNode::parse(const std::string& text, const std::string& name) {
+    if (text.size() > kMaxConfigBytes)
+        throw InputError(name + ": " + std::to_string(text.size()) + " bytes, expected a configuration file of at most " +
+                         std::to_string(kMaxConfigBytes) + " bytes");
+    if (text.find('\0') != std::string::npos)
+        throw InputError(name + ": contains a NUL byte at offset " + std::to_string(text.find('\0')) +
+                         ", expected a YAML or JSON text file");
+    try {
+        YAML::Node root = YAML::Load(text);
+        if (!root.IsMap()) throw InputError(name + ": expected a map of fields at the top level");
+        std::size_t visits = 0;
+        check_tree(root, name, "", visits);
+        return ConfigNode(root, name, "");
+    } catch (const YAML::DeepRecursion& e) {
+        throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: nested more than " +
+                         std::to_string(e.depth() - 1) + " levels deep");
     } catch (const YAML::Exception& e) {
-        throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+        throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
     }
 }
 
@@ -74,7 +150,7 @@ std::vector<ConfigNode> ConfigNode::items() {
 std::vector<std::string> ConfigNode::keys() const {
     std::vector<std::string> out;
     if (!node_.IsMap()) throw InputError(where() + ": expected a map");
-    for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+    for (const auto& kv : node_) out.push_back(kv.first.IsScalar() ? kv.first.Scalar() : "(not a single value)");
     return out;
 }
 
@@ -204,7 +280,7 @@ std::vector<long long> ConfigNode::integers(const std::string& key, long long lo
 void ConfigNode::reject_unknown_keys() const {
     if (!node_.IsMap()) return;
     for (const auto& kv : node_) {
-        const std::string k = kv.first.as<std::string>();
+        const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "(not a single value)";
         if (!read_->count(k)) throw InputError(where(k) + ": unknown field (misspelt?)");
     }
 }

@@ -18,7 +18,11 @@ namespace hls4pc::io {
 
 class ConfigNode {
 public:
+    // Limits every configuration file is checked against before it is parsed.
+    static constexpr std::size_t kMaxConfigBytes = 16u << 20;
     static ConfigNode load(const std::string& path);  // file missing / not YAML -> InputError
+    // The same from text already in memory; `name` is what errors quote (the fuzz target's).
+    static ConfigNode parse(const std::string& text, const std::string& name);
     ConfigNode(YAML::Node node, std::string file, std::string path);
 
     bool has(const std::string& key) const;

@@ -40,11 +40,34 @@ inline void check_divides(const std::string& layer, const char* divisor_key, lon
 
 // Throws unless every raw of `values` is a raw of `format` (a caller handing a kernel raws
 // of the wrong format is an input error, not something to wrap silently).
+// True when every v[i] is in [lo, hi]: a min/max reduction, which vectorises (a bool
+// accumulation of comparisons does not, with g++ 12).
+inline bool raws_within(const std::int64_t* v, std::size_t n, std::int64_t lo, std::int64_t hi) {
+    std::int64_t mn = lo, mx = hi;
+    for (std::size_t i = 0; i < n; ++i) {
+        mn = v[i] < mn ? v[i] : mn;
+        mx = v[i] > mx ? v[i] : mx;
+    }
+    return mn >= lo && mx <= hi;
+}
+
+// (A branch-free pass first, which vectorises; the message loop only when one is bad.)
 inline void check_raws(const Frame& values, const fx::Format& format, const std::string& what) {
+    if (raws_within(values.data(), values.size(), format.min_raw(), format.max_raw())) return;
     for (std::size_t i = 0; i < values.size(); ++i)
         if (!format.contains(values[i]))
             throw InputError(what + "[" + std::to_string(i) + "]: raw " + std::to_string(values[i]) +
                              " is not a raw of " + format.str());
+}
+
+// True when fx::convert(x, in, out) == x for every raw x of `in`, with nothing counted:
+// the same fractional bits (no quantization) and out's unchanged range [lowest, max_raw]
+// (lowest = -max_raw for signed SAT_SYM, which moves the most negative raw) covering in's
+// [min_raw, max_raw] (no overflow mode acts). Element-wise kernels then copy the raws.
+inline bool holds_exactly(const fx::Format& out, const fx::Format& in) {
+    const std::int64_t lowest =
+        out.overflow == fx::Overflow::SAT_SYM && out.is_signed ? -out.max_raw() : out.min_raw();
+    return out.frac_bits() == in.frac_bits() && lowest <= in.min_raw() && out.max_raw() >= in.max_raw();
 }
 
 // Throws unless `size` is a whole number of `per_item`-value items.

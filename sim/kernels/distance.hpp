@@ -135,6 +135,77 @@ public:
 
     const fx::Format& acc() const { return acc_; }
 
+    // ---- The fast exact path (fixed point only) -------------------------------------------
+    // plan_fast() decides, once a frame, whether d2 of every pair of the frame's points can
+    // be computed with plain integer arithmetic and no conversion acting; d2_all() then
+    // computes all N distances to the current center. Exactness: the centers are points of
+    // the same frame and both enter the subtraction as their converted raws a = Q_acc(x)
+    // (coord_a_, the very values d2() subtracts), so every difference a_i - a_c lies in
+    // [-R, R] with R = max(a) - min(a) over the frame, per axis. When R <= max_raw(acc)
+    // the difference is inside acc (lowest raw <= -max_raw <= -R): Q_acc leaves it alone
+    // and counts nothing. The exact sum of squares s = dx^2 + dy^2 + dz^2 (2F fractional
+    // bits, F = acc's, 0 <= F <= 62) is in [0, S], S = Rx^2 + Ry^2 + Rz^2 < 2^62, so it is
+    // exact in int64 (in int32 when S < 2^31); s >= 0, so TRN and TRN_ZERO both give
+    // floor(s / 2^F) = s >> F, and s >> F <= S >> F <= max_raw(acc) means no overflow.
+    // The coordinate conversions are the same as the generic path's and are counted the
+    // same way (coord_ovf_ per evaluation), the center's in set_center().
+    bool plan_fast() {
+        fast_ = false;
+        if constexpr (std::is_same_v<D, double>) {
+            return false;
+        } else {
+            const int F = acc_.frac_bits();
+            if (cfg_.centroid_in_point_format || acc_.width > 32 || F < 0 || F > 62 ||
+                (acc_.quant != fx::Quant::TRN && acc_.quant != fx::Quant::TRN_ZERO) || n_ < 1)
+                return false;
+            fx::wide_t S = 0;
+            for (int k = 0; k < 3; ++k) {
+                std::int64_t lo = coord_a_[(std::size_t)k], hi = lo;
+                for (int i = 1; i < n_; ++i) {
+                    const std::int64_t v = coord_a_[(std::size_t)i * 3 + k];
+                    lo = v < lo ? v : lo;
+                    hi = v > hi ? v : hi;
+                }
+                const fx::wide_t R = (fx::wide_t)hi - lo;
+                if (R > acc_.max_raw()) return false;
+                S += R * R;
+            }
+            if (S >= ((fx::wide_t)1 << 62) || (S >> F) > acc_.max_raw()) return false;
+            narrow_ = S < ((fx::wide_t)1 << 31) && F < 31;
+            xyz32_.resize((std::size_t)n_ * 3);
+            coord_ovf_total_ = 0;
+            for (int i = 0; i < n_; ++i) coord_ovf_total_ += coord_ovf_[(std::size_t)i];
+            for (int k = 0; k < 3; ++k)  // structure of arrays: x..., y..., z... (vectorises)
+                for (int i = 0; i < n_; ++i)
+                    xyz32_[(std::size_t)k * n_ + i] = (std::int32_t)coord_a_[(std::size_t)i * 3 + k];
+            fast_ = true;
+            return true;
+        }
+    }
+    bool fast() const { return fast_; }
+    // The fast path's d2 of every point to the current center (plan_fast() returned true):
+    // the same values and counts as d2(i) for i = 0..N-1.
+    void d2_all(std::int32_t* out, DistanceCounts& counts) const {
+        counts.coordinate += coord_ovf_total_;
+        const int F = acc_.frac_bits();
+        const std::int32_t* xs = xyz32_.data();
+        const std::int32_t *ys = xs + n_, *zs = ys + n_;
+        if (narrow_) {
+            const std::int32_t cx = (std::int32_t)center_raw_[0], cy = (std::int32_t)center_raw_[1],
+                               cz = (std::int32_t)center_raw_[2];
+            for (int i = 0; i < n_; ++i) {
+                const std::int32_t dx = xs[i] - cx, dy = ys[i] - cy, dz = zs[i] - cz;
+                out[i] = (dx * dx + dy * dy + dz * dz) >> F;
+            }
+        } else {
+            const std::int64_t cx = center_raw_[0], cy = center_raw_[1], cz = center_raw_[2];
+            for (int i = 0; i < n_; ++i) {
+                const std::int64_t dx = xs[i] - cx, dy = ys[i] - cy, dz = zs[i] - cz;
+                out[i] = (std::int32_t)((dx * dx + dy * dy + dz * dz) >> F);
+            }
+        }
+    }
+
 private:
     const DistanceConfig& cfg_;
     fx::Format pt_;
@@ -145,6 +216,9 @@ private:
     std::vector<std::uint8_t> coord_ovf_;
     std::vector<double> coord_d_;
     std::int64_t center_raw_[3] = {0, 0, 0};
+    bool fast_ = false, narrow_ = false;
+    std::vector<std::int32_t> xyz32_;
+    std::uint64_t coord_ovf_total_ = 0;
     double center_d_[3] = {0, 0, 0};
 };
 

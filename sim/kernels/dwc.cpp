@@ -12,10 +12,15 @@ void DwcConfig::validate(const std::string& layer) const {
     check_divides(layer, "out_lanes", out_lanes, "NumChannels", channels);
 }
 
-Frame dwc(const DwcConfig& cfg, const Frame& in) {
+std::size_t dwc_check(const DwcConfig& cfg, const Frame& in) {
     cfg.validate();
-    items_of(in.size(), (std::size_t)cfg.channels, "dwc input", "pixel");
+    const std::size_t pixels = items_of(in.size(), (std::size_t)cfg.channels, "dwc input", "pixel");
     check_raws(in, cfg.format, "dwc input");
+    return pixels;
+}
+
+Frame dwc(const DwcConfig& cfg, const Frame& in) {
+    dwc_check(cfg, in);
     return in;
 }
 

@@ -45,6 +45,8 @@ inline std::size_t dwc_words_out(const DwcConfig& cfg, std::size_t pixels) {
 
 // Flat frames: the identity, after checking the frame is whole pixels of raws of cfg.format.
 Frame dwc(const DwcConfig& cfg, const Frame& in);
+// dwc's checks alone (the values pass unchanged); returns the pixels.
+std::size_t dwc_check(const DwcConfig& cfg, const Frame& in);
 // Packed words: `in` has in_lanes lanes of format.width bits; returns out_lanes-lane words
 // holding the same lanes in the same order.
 fx::PackedStream dwc_words(const DwcConfig& cfg, const fx::PackedStream& in);

@@ -1,7 +1,9 @@
 #include "kernels/grouper.hpp"
 
+#include <algorithm>
 #include <cctype>
 
+#include "kernels/arith_common.hpp"
 #include "util/error.hpp"
 
 namespace hls4pc::kernels {
@@ -125,17 +127,25 @@ std::string GrouperConfig::kind() const { return "grouper-" + std::string(to_str
 GrouperKernel::GrouperKernel(const GrouperConfig& config) : config_(config), lfsr_((config.validate(), config.lfsr)) {}
 
 GrouperResult GrouperKernel::run_frame(const Frame& points, const Frame& features) {
+    GrouperResult r;
+    run_frame(points, features, r);
+    return r;
+}
+
+void GrouperKernel::run_frame(const Frame& points, const Frame& features, GrouperResult& r) {
     const GrouperConfig& c = config_;
     detail::check_points(points, c.N, c.point(), c.kind() + " point input");
     if (features.size() != (std::size_t)c.N * (std::size_t)c.D)
         throw InputError(c.kind() + " feature input: got " + std::to_string(features.size()) +
                          " raws, expected N*D = " + std::to_string((long long)c.N * c.D));
-    for (std::size_t j = 0; j < features.size(); ++j)
+    // A vectorised pass first, the message loop only when a raw is bad.
+    const bool bad = !raws_within(features.data(), features.size(), c.feature.min_raw(), c.feature.max_raw());
+    for (std::size_t j = 0; bad && j < features.size(); ++j)
         if (!c.feature.contains(features[j]))
             throw InputError(c.kind() + " feature input: point " + std::to_string(j / (std::size_t)c.D) +
                              " channel " + std::to_string(j % (std::size_t)c.D) + " raw " +
                              std::to_string(features[j]) + " is not a raw of " + c.feature.str());
-    GrouperResult r;
+    r.counters = SamplingKnnCounters{};
     r.sampled = sample(c.sampling, lfsr_, urs_config(c.N, c.G, c.lfsr),
                        fps_config(c.WL, c.IWL, c.N, c.G, c.PEs, c.init_farthest, c.distance), points, r.counters);
     const bool float_swap = c.sampling == Sampling::FPS && c.fps_float_swap;
@@ -146,20 +156,20 @@ GrouperResult GrouperKernel::run_frame(const Frame& points, const Frame& feature
     const std::size_t d = (std::size_t)c.D;
     const fx::Format out_fmt = c.output_format();
     const bool convert = c.output_feature.has_value() && *c.output_feature != c.feature;
-    r.new_points.reserve((std::size_t)c.G * (std::size_t)c.S * 2 * d);
-    auto put = [&](std::int64_t raw) {
-        r.new_points.push_back(convert ? fx::convert(raw, c.feature, out_fmt, &r.counters.feature) : raw);
-    };
+    r.new_points.resize((std::size_t)c.G * (std::size_t)c.S * 2 * d);
+    std::int64_t* o = r.new_points.data();
     for (int g = 0; g < c.G; ++g) {
         const std::int64_t* center = features.data() + (std::size_t)r.sampled[(std::size_t)g] * d;
         for (int k = 0; k < c.S; ++k) {
             const std::int64_t* nb =
                 features.data() + (std::size_t)r.neighbours[(std::size_t)g * (std::size_t)c.S + (std::size_t)k] * d;
-            for (std::size_t j = 0; j < d; ++j) put(nb[j]);
-            for (std::size_t j = 0; j < d; ++j) put(center[j]);
+            std::copy(nb, nb + d, o);
+            std::copy(center, center + d, o + d);
+            o += 2 * d;
         }
     }
-    return r;
+    if (convert)
+        for (auto& v : r.new_points) v = fx::convert(v, c.feature, out_fmt, &r.counters.feature);
 }
 
 }  // namespace hls4pc::kernels

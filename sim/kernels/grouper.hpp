@@ -125,6 +125,8 @@ public:
     explicit GrouperKernel(const GrouperConfig& config);  // validates
     // `points`: 3*N raws of ap_fixed<WL,IWL>; `features`: N*D raws of the feature format.
     GrouperResult run_frame(const Frame& points, const Frame& features);
+    // The same into `r` (every field replaced; the buffers' capacity is reused).
+    void run_frame(const Frame& points, const Frame& features, GrouperResult& r);
     const GrouperConfig& config() const { return config_; }
 
 private:

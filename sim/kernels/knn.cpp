@@ -34,6 +34,7 @@ OverflowCounts KnnCounters::hazards() const { return {{"inf_hazard", inf_hazard}
 
 struct KnnEngine::Impl {
     virtual ~Impl() = default;
+    virtual bool fast() const = 0;
     virtual void neighbours(int center, std::vector<std::int64_t>& out, KnnCounters& c) = 0;
 };
 
@@ -48,7 +49,13 @@ struct EngineT final : KnnEngine::Impl {
         kd_.resize((std::size_t)cfg.K);
         ki_.resize((std::size_t)cfg.K);
         kf_.resize((std::size_t)cfg.K);
+        if (unit_.plan_fast()) {
+            dist32_.resize((std::size_t)cfg.N);
+            idx32_.resize((std::size_t)cfg.N);
+        }
     }
+
+    bool fast() const override { return unit_.fast(); }
 
     D through_float(D v, std::uint64_t* ovf) const {
         if constexpr (std::is_same_v<D, double>) {
@@ -63,6 +70,9 @@ struct EngineT final : KnnEngine::Impl {
     void neighbours(int center, std::vector<std::int64_t>& out, KnnCounters& c) override {
         unit_.set_center(center, c.distance);
         const int n = cfg_.N, k_max = cfg_.K;
+        if constexpr (!std::is_same_v<D, double>) {
+            if (unit_.fast()) return neighbours_fast(out, c);
+        }
         if (cfg_.sort == KnnSort::Selection) {
             for (int i = 0; i < n; ++i) {
                 dist_[(std::size_t)i] = unit_.d2(i, c.distance);
@@ -114,12 +124,73 @@ struct EngineT final : KnnEngine::Impl {
         }
     }
 
+    // The fast path (DistanceUnit::plan_fast() proved the integer distances exact): the
+    // same selection and insertion as above on int32 raws (acc is at most 32 bits wide, so
+    // every distance, INF and the float-swapped value are int32). Selection: the strict
+    // "<" scan from i = k with best = INF picks the first position holding the minimum of
+    // dist[k..N-1] when that minimum is below INF, and nothing (b = k, a hazard) otherwise;
+    // computing the minimum first (a vectorised reduction), then its first position, gives
+    // the same b.
+    void neighbours_fast(std::vector<std::int64_t>& out, KnnCounters& c) {
+        const int n = cfg_.N, k_max = cfg_.K;
+        std::int32_t* dist = dist32_.data();
+        unit_.d2_all(dist, c.distance);
+        const std::int32_t inf = (std::int32_t)inf_;
+        if (cfg_.sort == KnnSort::Selection) {
+            std::int32_t* idx = idx32_.data();
+            for (int i = 0; i < n; ++i) idx[i] = i;
+            for (int k = 0; k < k_max; ++k) {
+                std::int32_t m = dist[k];
+                for (int i = k + 1; i < n; ++i) m = dist[i] < m ? dist[i] : m;
+                int b = k;
+                if (m < inf) {
+                    while (dist[b] != m) ++b;
+                } else {
+                    ++c.inf_hazard;
+                }
+                const std::int32_t tmp = dist[k];
+                dist[k] = dist[b];
+                dist[b] = cfg_.float_swap ? (std::int32_t)through_float(tmp, &c.float_swap) : tmp;
+                std::swap(idx[k], idx[b]);
+                out.push_back(idx[k]);
+            }
+        } else {
+            for (int k = 0; k < k_max; ++k) {
+                kd_[(std::size_t)k] = inf_;
+                ki_[(std::size_t)k] = 0;
+                kf_[(std::size_t)k] = 0;
+            }
+            for (int i = 0; i < n; ++i) {
+                const D d = dist[i];
+                if (!(d < kd_[(std::size_t)k_max - 1])) continue;  // below no slot: inserted nowhere
+                for (int k = 0; k < k_max; ++k) {
+                    if (d < kd_[(std::size_t)k]) {
+                        for (int m = k_max - 1; m > k; --m) {
+                            kd_[(std::size_t)m] = kd_[(std::size_t)m - 1];
+                            ki_[(std::size_t)m] = ki_[(std::size_t)m - 1];
+                            kf_[(std::size_t)m] = kf_[(std::size_t)m - 1];
+                        }
+                        kd_[(std::size_t)k] = d;
+                        ki_[(std::size_t)k] = i;
+                        kf_[(std::size_t)k] = 1;
+                        break;
+                    }
+                }
+            }
+            for (int k = 0; k < k_max; ++k) {
+                if (!kf_[(std::size_t)k]) ++c.inf_hazard;
+                out.push_back(ki_[(std::size_t)k]);
+            }
+        }
+    }
+
     KnnConfig cfg_;
     detail::DistanceUnit<D> unit_;
     D inf_;
     std::vector<D> dist_, kd_;
     std::vector<std::int64_t> idx_, ki_;
     std::vector<std::uint8_t> kf_;
+    std::vector<std::int32_t> dist32_, idx32_;
 };
 
 }  // namespace
@@ -134,6 +205,8 @@ KnnEngine::KnnEngine(const KnnConfig& config, const fx::Format& point, const Fra
 }
 
 KnnEngine::~KnnEngine() { delete impl_; }
+
+bool KnnEngine::fast_path() const { return impl_->fast(); }
 
 void KnnEngine::neighbours(int center_index, std::vector<std::int64_t>& out, KnnCounters& counters) {
     impl_->neighbours(center_index, out, counters);

@@ -62,6 +62,9 @@ public:
     // `points` must outlive the engine (it is read, not copied).
     // Appends the K neighbour indices of center point `center_index` to `out`.
     void neighbours(int center_index, std::vector<std::int64_t>& out, KnnCounters& counters);
+    // True when this frame's distances take the exact integer fast path
+    // (kernels/distance.hpp, DistanceUnit::plan_fast), false for the general conversions.
+    bool fast_path() const;
 
     struct Impl;  // the fixed-point or double engine (knn.cpp)
 

@@ -1,5 +1,7 @@
 #include "kernels/maxpool.hpp"
 
+#include <stdexcept>
+
 #include "fixed/quantize.hpp"
 
 namespace hls4pc::kernels {
@@ -34,6 +36,12 @@ Frame maxpool_pairwise(const MaxPoolConfig& cfg, const Frame& in, MaxPoolCounter
 }
 
 Frame maxpool_windowed(const MaxPoolConfig& cfg, const Frame& in, MaxPoolCounters* counters) {
+    Frame out;
+    maxpool_windowed(cfg, in, out, counters);
+    return out;
+}
+
+void maxpool_windowed(const MaxPoolConfig& cfg, const Frame& in, Frame& out, MaxPoolCounters* counters) {
     cfg.validate();
     const std::size_t C = (std::size_t)cfg.channels, k = (std::size_t)cfg.window;
     const std::size_t pixels = items_of(in.size(), C, "maxpool input", "pixel");
@@ -44,19 +52,22 @@ Frame maxpool_windowed(const MaxPoolConfig& cfg, const Frame& in, MaxPoolCounter
     MaxPoolCounters local;
     MaxPoolCounters& cnt = counters ? *counters : local;
     cnt = MaxPoolCounters{};
-    Frame out((pixels / k) * C);
+    if (&out == &in) throw std::logic_error("maxpool_windowed: out must not be in");
+    out.resize((pixels / k) * C);
+    const bool identity = holds_exactly(cfg.output, cfg.input);  // Q_Out leaves every raw alone
     for (std::size_t j = 0; j < pixels / k; ++j) {
         const std::int64_t* win = in.data() + j * k * C;
-        for (std::size_t c = 0; c < C; ++c) {
-            std::int64_t m = win[c];
-            for (std::size_t i = 1; i < k; ++i) {
-                const std::int64_t v = win[i * C + c];
-                m = v > m ? v : m;
-            }
-            out[j * C + c] = fx::convert(m, cfg.input, cfg.output, &cnt.output);
+        std::int64_t* o = out.data() + j * C;
+        // Channel-minor: the window's pixels one after another, every channel at once
+        // (the same comparisons per channel as the library's, vectorised across channels).
+        for (std::size_t c = 0; c < C; ++c) o[c] = win[c];
+        for (std::size_t i = 1; i < k; ++i) {
+            const std::int64_t* px = win + i * C;
+            for (std::size_t c = 0; c < C; ++c) o[c] = px[c] > o[c] ? px[c] : o[c];
         }
+        if (!identity)
+            for (std::size_t c = 0; c < C; ++c) o[c] = fx::convert(o[c], cfg.input, cfg.output, &cnt.output);
     }
-    return out;
 }
 
 }  // namespace hls4pc::kernels

@@ -45,5 +45,7 @@ struct MaxPoolCounters {
 Frame maxpool_pairwise(const MaxPoolConfig& cfg, const Frame& in, MaxPoolCounters* counters = nullptr);
 // in: pixels x channels, pixels a multiple of cfg.window; out: pixels/window x channels.
 Frame maxpool_windowed(const MaxPoolConfig& cfg, const Frame& in, MaxPoolCounters* counters = nullptr);
+// The same into `out` (resized, capacity reused; must not be `in`).
+void maxpool_windowed(const MaxPoolConfig& cfg, const Frame& in, Frame& out, MaxPoolCounters* counters = nullptr);
 
 }  // namespace hls4pc::kernels

@@ -5,7 +5,9 @@
 #include <type_traits>
 
 #include "fixed/quantize.hpp"
+#include "kernels/arith_common.hpp"
 #include "kernels/mvau_core.hpp"
+#include "kernels/mvau_int8.hpp"
 #include "util/error.hpp"
 
 namespace hls4pc::kernels {
@@ -78,7 +80,8 @@ constexpr wide_t kDoubleExact = (wide_t)1 << 53;  // ... <= 2^53 a double
 
 }  // namespace
 
-MvauEngine::MvauEngine(const MvauConfig& cfg, const MvauWeights& w) : cfg_(cfg) {
+MvauEngine::MvauEngine(const MvauConfig& cfg, const MvauWeights& w, const Options& options)
+    : cfg_(cfg), options_(options) {
     cfg_.validate();
     detail::check_mvau_weights(cfg_, w);
     if (!plan_fast_path(w)) {
@@ -113,16 +116,25 @@ bool MvauEngine::plan_fast_path(const MvauWeights& w) {
     // excluded from that range by lowest_unchanged.)
 
     // The C_out x C_in matrix and the biases in matrix order.
+    // (weight_mem in its own order, [pe][simd][nf][sf] = matrix (nf*PE+pe, sf*SIMD+simd),
+    // as mvau_weight_index; no divisions.)
     std::vector<std::int64_t> m((std::size_t)C_in * C_out), bias_raw((std::size_t)C_out);
     std::int64_t w_min = 0, w_max = 0;
-    for (int o = 0; o < C_out; ++o) {
-        for (int c = 0; c < C_in; ++c) {
-            const std::int64_t v = w.weight_mem[mvau_weight_index(cfg_, o, c)];
-            m[(std::size_t)o * C_in + c] = v;
-            w_min = std::min(w_min, v);
-            w_max = std::max(w_max, v);
-        }
-        bias_raw[(std::size_t)o] = w.bias_mem[mvau_bias_index(cfg_, o)];
+    {
+        const int PE = cfg_.pe, SIMD = cfg_.simd, NF = cfg_.neuron_fold(), SF = cfg_.synapse_fold();
+        const std::int64_t* src = w.weight_mem.data();
+        for (int pe = 0; pe < PE; ++pe)
+            for (int simd = 0; simd < SIMD; ++simd)
+                for (int nf = 0; nf < NF; ++nf) {
+                    std::int64_t* row = m.data() + (std::size_t)(nf * PE + pe) * C_in + simd;
+                    for (int sf = 0; sf < SF; ++sf) {
+                        const std::int64_t v = *src++;
+                        row[(std::size_t)sf * SIMD] = v;
+                        w_min = std::min(w_min, v);
+                        w_max = std::max(w_max, v);
+                    }
+                }
+        for (int o = 0; o < C_out; ++o) bias_raw[(std::size_t)o] = w.bias_mem[mvau_bias_index(cfg_, o)];
     }
 
     // 3. Q_Mul(x*w) never overflows: the extreme products of the input format's extreme raws
@@ -150,10 +162,31 @@ bool MvauEngine::plan_fast_path(const MvauWeights& w) {
     const int acc_shift = acc_frac - prod_frac;
     const wide_t acc_lo = lowest_unchanged(cfg_.acc), acc_hi = cfg_.acc.max_raw();
     wide_t abs_max = 0;
+    // The same sums in int64 when the raws are narrow (|products| < 2^62; a sum that would
+    // overflow int64 sends the row to the 128-bit loop): identical values, faster.
+    const bool narrow_raws = x_lo > -((wide_t)1 << 31) && x_hi < ((wide_t)1 << 31) && w_min > -(1LL << 31) &&
+                             w_max < (1LL << 31);
     for (int o = 0; o < C_out; ++o) {
         wide_t pos = 0, neg = 0, abs = 0;
-        bool too_big = false;
-        for (int c = 0; c < C_in && !too_big; ++c) {
+        bool too_big = false, done = false;
+        if (narrow_raws) {
+            const std::int64_t xl = (std::int64_t)x_lo, xh = (std::int64_t)x_hi;
+            std::int64_t p64 = 0, n64 = 0, a64 = 0;
+            bool ovf = false;
+            for (int c = 0; c < C_in; ++c) {
+                const std::int64_t wv = m[(std::size_t)o * C_in + c];
+                const std::int64_t a = xl * wv, b = xh * wv;
+                const std::int64_t hi = std::max(a, b), lo = std::min(a, b);
+                ovf |= __builtin_add_overflow(p64, std::max(hi, (std::int64_t)0), &p64);
+                ovf |= __builtin_add_overflow(n64, std::min(lo, (std::int64_t)0), &n64);
+                ovf |= __builtin_add_overflow(a64, std::max(hi, -lo), &a64);
+            }
+            if (!ovf) {
+                pos = p64, neg = n64, abs = a64;
+                done = true;
+            }
+        }
+        for (int c = 0; c < C_in && !too_big && !done; ++c) {
             const wide_t wv = m[(std::size_t)o * C_in + c];
             const wide_t a = x_lo * wv, b = x_hi * wv;  // |a|, |b| <= 2^126
             const wide_t hi = std::max(a, b), lo = std::min(a, b);
@@ -175,9 +208,30 @@ bool MvauEngine::plan_fast_path(const MvauWeights& w) {
     }
 
     // 5. The GEMM of the raw integers is exact when every partial sum is an integer the
-    // floating type holds exactly.
+    // floating type holds exactly — or, for 8-bit raws on a CPU with AVX-512 VNNI, when the
+    // int8 kernel's int32 partial sums cannot overflow (kernels/mvau_int8.hpp: inputs as
+    // bytes u = x + 128 (signed) or x (unsigned), in [0, 255]; |every partial sum of u*w|
+    // <= 255 * sum_c |w[o][c]| < 2^31, and the bias correction 128 * sum_c w[o][c] is
+    // smaller still; so the int32 result is the exact sum of raw products, the same integer
+    // the float GEMM gives).
     std::string kind;
-    if (abs_max < kFloatExact) {
+    const bool in8 = cfg_.input.width <= 8;  // signed raws in [-128, 127], unsigned in [0, 255]
+    wide_t u_abs_max = 0;
+    if (options_.int8_kernel && in8 && w_min >= -128 && w_max <= 127 && detail::int8_gemm_supported()) {
+        for (int o = 0; o < C_out; ++o) {  // |w| <= 128 here and C_in <= 2^31: no int64 overflow
+            std::int64_t a = 0;
+            for (int c = 0; c < C_in; ++c) {
+                const std::int64_t v = m[(std::size_t)o * C_in + c];
+                a += 255 * (v < 0 ? -v : v);
+            }
+            u_abs_max = std::max(u_abs_max, (wide_t)a);
+        }
+    }
+    if (options_.int8_kernel && in8 && w_min >= -128 && w_max <= 127 && detail::int8_gemm_supported() &&
+        u_abs_max < ((wide_t)1 << 31)) {
+        path_ = Path::Int8Gemm;
+        kind = "int8 (AVX-512 VNNI)";
+    } else if (abs_max < kFloatExact) {
         path_ = Path::FloatGemm;
         kind = "float";
     } else if (abs_max < kDoubleExact) {
@@ -190,6 +244,15 @@ bool MvauEngine::plan_fast_path(const MvauWeights& w) {
     // With a non-zero weight check 4 bounds the shift by Acc's width - 2; with none every
     // sum is 0 and any shift would do.
     acc_shift_ = w_min == 0 && w_max == 0 ? 0 : acc_shift;
+    if (path_ == Path::Int8Gemm) {
+        int8_.pack(m.data(), C_in, C_out, cfg_.input.is_signed);
+        x_u8_.resize(int8_.x_stride());
+        y_i32_.resize((std::size_t)C_out);
+        reason_ = "exact int8 GEMM (AVX-512 VNNI): Mul " + cfg_.mul.str() + " holds every product and Acc " +
+                  cfg_.acc.str() + " every partial sum exactly; 8-bit raws, int32 partial sums <= " +
+                  to_str(u_abs_max) + " < 2^31";
+        return true;
+    }
     if (path_ == Path::FloatGemm) {
         wt_float_.assign(m.begin(), m.end());
         x_float_.resize((std::size_t)C_in);  // the pipeline's 1-pixel calls then never allocate
@@ -216,9 +279,7 @@ void MvauEngine::throw_bad_raw(const std::int64_t* in, std::size_t i) const {
 
 void MvauEngine::check_input(const std::int64_t* in, std::size_t n) const {
     const std::int64_t lo = cfg_.input.min_raw(), hi = cfg_.input.max_raw();
-    bool bad = false;
-    for (std::size_t i = 0; i < n; ++i) bad |= (in[i] < lo) | (in[i] > hi);
-    if (!bad) return;
+    if (raws_within(in, n, lo, hi)) return;
     for (std::size_t i = 0; i < n; ++i)
         if (in[i] < lo || in[i] > hi) throw_bad_raw(in, i);
 }
@@ -270,8 +331,40 @@ std::uint64_t MvauEngine::convert_outputs(const T* y, std::size_t pixels, std::i
         }
         return changed;
     }
-    // Saturating modes: values in range are kept, the rest go through fx::convert.
+    // Saturating modes. fx::convert keeps a quantized value q inside [lo, hi] (lo the lowest
+    // raw it leaves alone) and otherwise counts an overflow and returns, for SAT, min_raw
+    // when the source is negative and max_raw otherwise; for SAT_SYM -max_raw / max_raw
+    // (0 / max_raw unsigned); for SAT_ZERO 0. A q below lo has a negative source and a q
+    // above hi a non-negative one (quantizing moves a value by less than one target step
+    // and lo <= 0 <= hi), so SAT and SAT_SYM are exactly clamp(q, lo, hi) — lo is min_raw
+    // for SAT, -max_raw (0 unsigned) for SAT_SYM — and SAT_ZERO is "in range ? q : 0";
+    // branch-free, an overflow wherever the result differs from q. WRAP_SM goes through
+    // fx::convert for the values out of range.
     const I lo = (I)lowest_unchanged(of), hi = (I)of.max_raw();
+    if (of.overflow == fx::Overflow::SAT || of.overflow == fx::Overflow::SAT_SYM ||
+        of.overflow == fx::Overflow::SAT_ZERO) {
+        const bool zero = of.overflow == fx::Overflow::SAT_ZERO;
+        std::uint64_t changed = 0;
+        for (std::size_t p = 0; p < pixels; ++p) {
+            std::int64_t* orow = out + p * C_out;
+            if (zero) {
+                for (std::size_t o = 0; o < C_out; ++o) {
+                    const I q = quantize_int<Q, I>(acc_of(p, o), drop);
+                    const bool in = q >= lo && q <= hi;
+                    changed += !in;
+                    orow[o] = in ? q : 0;
+                }
+            } else {
+                for (std::size_t o = 0; o < C_out; ++o) {
+                    const I q = quantize_int<Q, I>(acc_of(p, o), drop);
+                    const I r = q < lo ? lo : (q > hi ? hi : q);
+                    changed += r != q;
+                    orow[o] = r;
+                }
+            }
+        }
+        return changed;
+    }
     for (std::size_t p = 0; p < pixels; ++p)
         for (std::size_t o = 0; o < C_out; ++o) {
             const I acc = acc_of(p, o);
@@ -291,13 +384,14 @@ void MvauEngine::run_gemm(const std::int64_t* in, std::size_t pixels, std::int64
     if (x.size() < n_in) x.resize(n_in);
     if (y.size() < n_out) y.resize(n_out);
     const std::int64_t lo = cfg_.input.min_raw(), hi = cfg_.input.max_raw();
-    bool bad = false;
+    std::int64_t mn = lo, mx = hi;  // a min/max reduction vectorises, a bool one does not
     for (std::size_t i = 0; i < n_in; ++i) {
         const std::int64_t v = in[i];
-        bad |= (v < lo) | (v > hi);
+        mn = v < mn ? v : mn;
+        mx = v > mx ? v : mx;
         x[i] = (T)v;
     }
-    if (bad) check_input(in, n_in);  // throws with the first bad raw
+    if (mn < lo || mx > hi) check_input(in, n_in);  // throws with the first bad raw
 
     Eigen::Map<const RowMajor> X(x.data(), P, C_in);
     Eigen::Map<const ColMajor> Wt(wt.data(), C_in, C_out);
@@ -305,6 +399,34 @@ void MvauEngine::run_gemm(const std::int64_t* in, std::size_t pixels, std::int64
     Y.noalias() = X * Wt;
 
     // Every partial sum was an exactly held integer: Y is the exact sum of raw products.
+    finish_outputs(y.data(), pixels, out, cnt);
+}
+
+void MvauEngine::run_int8(const std::int64_t* in, std::size_t pixels, std::int64_t* out, MvauCounters& cnt) {
+    const std::size_t C_in = (std::size_t)cfg_.in_channels, xs = int8_.x_stride();
+    const std::size_t n_in = pixels * C_in, n_out = pixels * (std::size_t)cfg_.out_channels;
+    if (x_u8_.size() < pixels * xs) x_u8_.resize(pixels * xs);
+    if (y_i32_.size() < n_out) y_i32_.resize(n_out);
+    const std::int64_t lo = cfg_.input.min_raw(), hi = cfg_.input.max_raw();
+    const std::int64_t bias = int8_.x_bias;
+    std::int64_t mn = lo, mx = hi;
+    for (std::size_t p = 0; p < pixels; ++p) {
+        const std::int64_t* x = in + p * C_in;
+        std::uint8_t* u = x_u8_.data() + p * xs;
+        for (std::size_t c = 0; c < C_in; ++c) {
+            const std::int64_t v = x[c];
+            mn = v < mn ? v : mn;
+            mx = v > mx ? v : mx;
+            u[c] = (std::uint8_t)(v + bias);  // in [0, 255] for every raw of Input
+        }
+    }
+    if (mn < lo || mx > hi) check_input(in, n_in);  // throws with the first bad raw
+    int8_.run(x_u8_.data(), pixels, y_i32_.data());
+    finish_outputs(y_i32_.data(), pixels, out, cnt);
+}
+
+template <class T>
+void MvauEngine::finish_outputs(const T* y, std::size_t pixels, std::int64_t* out, MvauCounters& cnt) const {
     // 32-bit arithmetic (twice the SIMD lanes) when Acc and Out fit it, else 64-bit.
     const fx::Format& of = cfg_.output;
     const bool wrap = of.overflow == fx::Overflow::WRAP;
@@ -313,11 +435,11 @@ void MvauEngine::run_gemm(const std::int64_t* in, std::size_t pixels, std::int64
     auto outputs = [&](auto quant) {
         constexpr fx::Quant Q = decltype(quant)::value;
         if (narrow)
-            return wrap ? convert_outputs<Q, true, std::int32_t>(y.data(), pixels, out)
-                        : convert_outputs<Q, false, std::int32_t>(y.data(), pixels, out);
+            return wrap ? convert_outputs<Q, true, std::int32_t>(y, pixels, out)
+                        : convert_outputs<Q, false, std::int32_t>(y, pixels, out);
         // (Every format fits 64 bits: signed W <= 64, unsigned W <= 63.)
-        return wrap ? convert_outputs<Q, true, std::int64_t>(y.data(), pixels, out)
-                    : convert_outputs<Q, false, std::int64_t>(y.data(), pixels, out);
+        return wrap ? convert_outputs<Q, true, std::int64_t>(y, pixels, out)
+                    : convert_outputs<Q, false, std::int64_t>(y, pixels, out);
     };
     using fx::Quant;
     std::uint64_t out_ovf = 0;
@@ -344,6 +466,14 @@ void MvauEngine::run(const std::int64_t* in, std::size_t pixels, Frame& out, Mva
             out.resize(n_out);
             detail::mvau_mac_core(cfg_, ref_weights_, in, pixels, (std::size_t)cfg_.in_channels, 0,
                                   cfg_.variant == MvauVariant::Fc, out.data(), local);
+            break;
+        case Path::Int8Gemm:
+            if (pixels == 0) {
+                out.clear();
+                break;
+            }
+            out.resize(n_out);
+            run_int8(in, pixels, out.data(), local);
             break;
         case Path::FloatGemm:
         case Path::DoubleGemm:

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "kernels/mvau.hpp"
+#include "kernels/mvau_int8.hpp"
 
 namespace hls4pc::kernels {
 
@@ -29,10 +30,17 @@ public:
         Reference,   // the ordered loop of mvau_layer
         FloatGemm,   // exact float GEMM: every partial sum < 2^24 raw products
         DoubleGemm,  // exact double GEMM: every partial sum < 2^53 raw products
+        Int8Gemm,    // exact int8 GEMM (AVX-512 VNNI, when the CPU has it): 8-bit raws,
+                     // int32 partial sums provably below 2^31 (kernels/mvau_int8.hpp)
+    };
+    struct Options {
+        // false: never the int8 kernel (tests of the float/double selection on any CPU).
+        bool int8_kernel = true;
     };
 
     // Throws InputError exactly as mvau_layer would for an invalid cfg or weights.
-    MvauEngine(const MvauConfig& cfg, const MvauWeights& w);
+    MvauEngine(const MvauConfig& cfg, const MvauWeights& w) : MvauEngine(cfg, w, Options{}) {}
+    MvauEngine(const MvauConfig& cfg, const MvauWeights& w, const Options& options);
 
     // in: pixels x in_channels raws of cfg.input (what mvau_layer takes: for Conv the
     // un-replicated pixels, the buffer replication is implied); in must not point into out.
@@ -59,10 +67,15 @@ private:
     // output overflows.
     template <fx::Quant Q, bool Wrap, class I, class T>
     std::uint64_t convert_outputs(const T* y, std::size_t pixels, std::int64_t* out) const;
+    // Q_Out of the exact sums y (pixels x C_out) into out, with the output counters.
+    template <class T>
+    void finish_outputs(const T* y, std::size_t pixels, std::int64_t* out, MvauCounters& cnt) const;
+    void run_int8(const std::int64_t* in, std::size_t pixels, std::int64_t* out, MvauCounters& cnt);
     void check_input(const std::int64_t* in, std::size_t n) const;
     [[noreturn]] void throw_bad_raw(const std::int64_t* in, std::size_t i) const;
 
     MvauConfig cfg_;
+    Options options_;
     Path path_ = Path::Reference;
     std::string reason_;
     MvauWeights ref_weights_;  // the memories, kept for the reference path only
@@ -81,6 +94,10 @@ private:
     std::vector<float> x_float_, y_float_;
     std::vector<double> x_double_, y_double_;
     Frame in_copy_;
+    // Int8 path: the packed weights, and the inputs as bytes / the int32 sums (scratch).
+    detail::Int8Gemm int8_;
+    std::vector<std::uint8_t> x_u8_;
+    std::vector<std::int32_t> y_i32_;
 };
 
 }  // namespace hls4pc::kernels

@@ -28,5 +28,7 @@ struct ReluCounters {
 
 // in: pixels x channels raws of cfg.input; out: the same shape in cfg.output.
 Frame relu(const ReluConfig& cfg, const Frame& in, ReluCounters* counters = nullptr);
+// The same into `out` (resized; its capacity is reused; `out` may be `in`).
+void relu(const ReluConfig& cfg, const Frame& in, Frame& out, ReluCounters* counters = nullptr);
 
 }  // namespace hls4pc::kernels

@@ -19,6 +19,32 @@ std::string value_of(std::uint64_t bits, const fx::Format& f) {
     std::snprintf(buf, sizeof buf, "%.17g", f.to_double(signed_raw(bits, f)));
     return buf;
 }
+nlohmann::json mismatch_json(const check::LaneMismatch& m, const fx::Format& f) {
+    return {{"word", m.word},
+            {"lane", m.lane},
+            {"expected_hex", hex_of(m.expected_bits, f.width)},
+            {"expected_value", f.to_double(signed_raw(m.expected_bits, f))},
+            {"actual_hex", hex_of(m.actual_bits, f.width)},
+            {"actual_value", f.to_double(signed_raw(m.actual_bits, f))}};
+}
+
+const char* status_name(check::StreamStatus s) {
+    return s == check::StreamStatus::Identical ? "identical" : s == check::StreamStatus::Different ? "different" : "missing";
+}
+
+// "word 12 lane 3: expected 0x1f (0.96875), actual 0x1e (0.9375)", or the length difference.
+std::string first_mismatch_text(const check::StreamComparison& c, const fx::Format& f) {
+    if (!c.first.empty()) {
+        const auto& m = c.first.front();
+        return "word " + std::to_string(m.word) + " lane " + std::to_string(m.lane) + ": expected " +
+               lane_text(m.expected_bits, f) + ", actual " + lane_text(m.actual_bits, f);
+    }
+    if (c.length_differs())
+        return "the first " + std::to_string(c.words_compared) + " words agree; expected " +
+               std::to_string(c.expected_words) + " words, actual " + std::to_string(c.actual_words);
+    return "-";
+}
+
 }  // namespace
 
 std::string lane_text(std::uint64_t bits, const fx::Format& f) {
@@ -56,14 +82,99 @@ nlohmann::json stream_comparison_json(const check::StreamComparison& c, const fx
     j["mismatching_words"] = c.mismatching_words;
     j["length_mismatch"] = c.length_differs();
     auto& arr = j["first_mismatches"] = nlohmann::json::array();
-    for (const auto& m : c.first) {
-        arr.push_back({{"word", m.word},
-                       {"lane", m.lane},
-                       {"expected_hex", hex_of(m.expected_bits, f.width)},
-                       {"expected_value", f.to_double(signed_raw(m.expected_bits, f))},
-                       {"actual_hex", hex_of(m.actual_bits, f.width)},
-                       {"actual_value", f.to_double(signed_raw(m.actual_bits, f))}});
+    for (const auto& m : c.first) arr.push_back(mismatch_json(m, f));
+    return j;
+}
+
+void print_dump_comparison(std::ostream& out, const check::DumpComparison& c) {
+    const auto& m = c.expected;
+    out << "expected: " << m.dir << " (" << m.frames << " frames x " << m.streams.size() << " streams; " << m.source
+        << " run of " << m.model << " on " << m.hw << ", weights " << m.weights << ")\n";
+    out << "actual:   " << c.actual_dir << "\n";
+    if (c.first) {
+        const auto& r = c.results[c.first->result];
+        const auto& s = m.streams[r.stream];
+        out << "FIRST DIFFERENCE (dataflow order): stage " << s.stage << " (" << s.kind << "), output " << s.port
+            << ", stream " << s.file << ", frame " << r.frame << "\n  " << first_mismatch_text(r.comparison, s.format)
+            << "\n  ";
+        if (c.first->inputs == "identical")
+            out << "its inputs are identical: look inside " << s.stage << "\n";
+        else if (c.first->inputs == "none")
+            out << "this is the point input: the two sides were fed different clouds\n";
+        else
+            out << "its inputs were not all compared (" << c.first->inputs << "): dump them to locate it further\n";
     }
+    char line[160];
+    std::snprintf(line, sizeof line, "%-5s %-40s %-18s %-10s %s\n", "frame", "stream", "words", "lanes off",
+                  "first mismatch");
+    out << line;
+    for (const auto& r : c.results) {
+        const auto& s = m.streams[r.stream];
+        if (r.status == check::StreamStatus::Missing) {
+            std::snprintf(line, sizeof line, "%-5llu %-40s missing in the actual directory\n",
+                          (unsigned long long)r.frame, s.file.c_str());
+            out << line;
+            continue;
+        }
+        const auto& k = r.comparison;
+        const std::string words = k.length_differs() ? std::to_string(k.expected_words) + " vs " +
+                                                           std::to_string(k.actual_words)
+                                                     : std::to_string(k.words_compared);
+        std::snprintf(line, sizeof line, "%-5llu %-40s %-18s %-10llu ", (unsigned long long)r.frame, s.file.c_str(),
+                      words.c_str(), (unsigned long long)k.mismatching_lanes);
+        out << line << first_mismatch_text(k, s.format) << "\n";
+    }
+    for (const auto& u : c.unexpected) out << "not in the manifest (ignored): " << u << "\n";
+    out << "summary: " << c.results.size() << " streams, " << c.count(check::StreamStatus::Identical)
+        << " identical, " << c.count(check::StreamStatus::Different) << " different, "
+        << c.count(check::StreamStatus::Missing) << " missing\n";
+    out << (c.identical() ? "result: IDENTICAL" : "result: DIFFERENT")
+        << (c.count(check::StreamStatus::Missing) ? " (in the streams present)\n" : "\n");
+}
+
+nlohmann::json dump_comparison_json(const check::DumpComparison& c) {
+    const auto& m = c.expected;
+    nlohmann::json j = {{"identical", c.identical()},
+                        {"expected_dir", m.dir},
+                        {"actual_dir", c.actual_dir},
+                        {"frames", m.frames},
+                        {"streams_compared", c.results.size() - c.count(check::StreamStatus::Missing)},
+                        {"streams_identical", c.count(check::StreamStatus::Identical)},
+                        {"streams_different", c.count(check::StreamStatus::Different)},
+                        {"streams_missing", c.count(check::StreamStatus::Missing)},
+                        {"unexpected_files", c.unexpected}};
+    j["first_difference"] = nullptr;
+    if (c.first) {
+        const auto& r = c.results[c.first->result];
+        const auto& s = m.streams[r.stream];
+        nlohmann::json f = {{"stage", s.stage}, {"kind", s.kind},     {"port", s.port},
+                            {"stream", s.file}, {"frame", r.frame},   {"inputs", c.first->inputs},
+                            {"length_mismatch", r.comparison.length_differs()}};
+        f["mismatch"] = r.comparison.first.empty() ? nlohmann::json(nullptr) : mismatch_json(r.comparison.first[0], s.format);
+        j["first_difference"] = f;
+    }
+    auto& arr = j["streams"] = nlohmann::json::array();
+    std::vector<std::string> missing;
+    for (const auto& r : c.results) {
+        const auto& s = m.streams[r.stream];
+        nlohmann::json e = {{"frame", r.frame}, {"stream", s.file}, {"stage", s.stage},
+                            {"port", s.port},   {"status", status_name(r.status)}};
+        if (r.status == check::StreamStatus::Missing) {
+            missing.push_back(check::dump_stream_path(r.frame, s));
+        } else {
+            const auto& k = r.comparison;
+            e["expected_words"] = k.expected_words;
+            e["actual_words"] = k.actual_words;
+            e["words_compared"] = k.words_compared;
+            e["mismatching_lanes"] = k.mismatching_lanes;
+            e["mismatching_words"] = k.mismatching_words;
+            e["length_mismatch"] = k.length_differs();
+            e["first_mismatches"] = nlohmann::json::array();
+            for (const auto& x : k.first) e["first_mismatches"].push_back(mismatch_json(x, s.format));
+        }
+        arr.push_back(e);
+    }
+    j["missing"] = missing;
     return j;
 }
 

@@ -1,10 +1,12 @@
-// How a stream comparison is shown: a few human lines, or a JSON object for scripts.
+// How a comparison is shown: human lines, or a JSON object for scripts — of one stream, or
+// of two dump directories (a line a stream, the place to look first).
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
 
+#include "check/dump_compare.hpp"
 #include "check/stream_compare.hpp"
 #include "fixed/format.hpp"
 
@@ -14,6 +16,8 @@ void print_stream_comparison(std::ostream& out, const check::StreamComparison& c
                              const fx::Format& lane_format, int lanes);
 nlohmann::json stream_comparison_json(const check::StreamComparison& c, const fx::Format& lane_format,
                                       int lanes);
+void print_dump_comparison(std::ostream& out, const check::DumpComparison& c);
+nlohmann::json dump_comparison_json(const check::DumpComparison& c);
 // "0x1f (-0.125)": a lane's bits in hex and its value in the lane format.
 std::string lane_text(std::uint64_t bits, const fx::Format& lane_format);
 

@@ -7,34 +7,42 @@ namespace hls4pc::systemc {
 FifoChannel::FifoChannel(std::string name, int words_per_token, std::uint64_t depth_words)
     : name_(std::move(name)), words_per_token_(words_per_token), depth_(depth_words) {}
 
-void FifoChannel::write(Token token, Activity& writer) {
+void FifoChannel::write(std::uint32_t frame, const std::int64_t* values, std::size_t n, Activity& writer) {
     if (!fits()) {
         writer.set(StageState::StallOut, this);
+        ++writers_waiting_;
         while (!fits()) sc_core::wait(read_);
+        --writers_waiting_;
     }
-    if (tap_ && (!tap_frame0_only_ || token.frame == 0)) {
-        if (tap_->size() <= token.frame) tap_->resize(token.frame + 1);
-        auto& f = (*tap_)[token.frame];
-        f.insert(f.end(), token.values.begin(), token.values.end());
+    if (tap_ && frame < tap_frames_kept_) {
+        if (tap_->size() <= frame) tap_->resize(frame + 1);
+        auto& f = (*tap_)[frame];
+        f.insert(f.end(), values, values + n);
     }
-    tokens_.push_back(std::move(token));
+    values_.insert(values_.end(), values, values + n);
+    tokens_.push_back(TokenInfo{frame, (std::uint32_t)n});
     occupancy_ += (std::uint64_t)words_per_token_;
     words_written_ += (std::uint64_t)words_per_token_;
     max_occupancy_ = std::max(max_occupancy_, occupancy_);
     traced();
-    written_.notify(sc_core::SC_ZERO_TIME);
+    if (readers_waiting_) written_.notify(sc_core::SC_ZERO_TIME);
 }
 
-Token FifoChannel::read(Activity& reader, StageState waiting_state) {
+TokenInfo FifoChannel::read(Activity& reader, StageState waiting_state, kernels::Frame* values_out) {
     if (tokens_.empty()) {
         reader.set(waiting_state, this);
+        ++readers_waiting_;
         while (tokens_.empty()) sc_core::wait(written_);
+        --readers_waiting_;
     }
-    Token t = std::move(tokens_.front());
+    const TokenInfo t = tokens_.front();
     tokens_.pop_front();
+    const auto first = values_.begin(), last = values_.begin() + (std::ptrdiff_t)t.values;
+    if (values_out) values_out->insert(values_out->end(), first, last);
+    values_.erase(first, last);
     occupancy_ -= (std::uint64_t)words_per_token_;
     traced();
-    read_.notify(sc_core::SC_ZERO_TIME);
+    if (writers_waiting_) read_.notify(sc_core::SC_ZERO_TIME);
     return t;
 }
 

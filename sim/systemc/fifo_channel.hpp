@@ -18,9 +18,11 @@
 
 namespace hls4pc::systemc {
 
-struct Token {
+// A token's record: its frame and how many values it carries (0 in timing-only runs). The
+// values themselves sit in the channel's value ring, in token order (no allocation a token).
+struct TokenInfo {
     std::uint32_t frame = 0;
-    kernels::Frame values;  // empty in timing-only runs
+    std::uint32_t values = 0;
 };
 
 class FifoChannel {
@@ -28,8 +30,12 @@ public:
     // depth_words 0 = unbounded.
     FifoChannel(std::string name, int words_per_token, std::uint64_t depth_words);
 
-    void write(Token token, Activity& writer);  // blocks (stalled on output) while full
-    Token read(Activity& reader, StageState waiting_state);  // blocks while empty
+    // Blocks (stalled on output) while full, then enqueues one token of frame `frame` with
+    // the n values at `values` (copied).
+    void write(std::uint32_t frame, const std::int64_t* values, std::size_t n, Activity& writer);
+    // Blocks while empty, then dequeues the oldest token: its values are appended to
+    // *values_out (dropped when it is nullptr); returns its frame and size.
+    TokenInfo read(Activity& reader, StageState waiting_state, kernels::Frame* values_out);
 
     const std::string& name() const { return name_; }
     std::uint64_t occupancy() const { return occupancy_; }
@@ -41,11 +47,11 @@ public:
         vcd_ = vcd;
         vcd_var_ = var;
     }
-    // Keep a copy of the values of every token (frame f appended to (*tap)[f]), or of frame
-    // 0's only: for dumps and the classifier's scores.
-    void tap(std::vector<kernels::Frame>* per_frame, bool only_frame0) {
+    // Keep a copy of the values of every token of the frames below `frames_kept` (frame f
+    // appended to (*tap)[f]): for dumps and the classifier's scores.
+    void tap(std::vector<kernels::Frame>* per_frame, std::uint64_t frames_kept) {
         tap_ = per_frame;
-        tap_frame0_only_ = only_frame0;
+        tap_frames_kept_ = frames_kept;
     }
 
 private:
@@ -56,13 +62,20 @@ private:
     std::string name_;
     int words_per_token_;
     std::uint64_t depth_;
-    std::deque<Token> tokens_;
+    std::deque<TokenInfo> tokens_;
+    // The values of the queued tokens, oldest first. A deque: it grows in small blocks from
+    // the heap (freed blocks are reused), never by copying or zero-filling one big array.
+    std::deque<std::int64_t> values_;
+    // Processes blocked in write()/read(): the events are notified only when one waits
+    // (a notification nobody waits for wakes nobody; a process that starts waiting later
+    // re-checks its condition first, so no wake-up is ever lost).
+    int writers_waiting_ = 0, readers_waiting_ = 0;
     std::uint64_t occupancy_ = 0, max_occupancy_ = 0, words_written_ = 0;
     sc_core::sc_event written_, read_;
     report::VcdWriter* vcd_ = nullptr;
     int vcd_var_ = -1;
     std::vector<kernels::Frame>* tap_ = nullptr;
-    bool tap_frame0_only_ = false;
+    std::uint64_t tap_frames_kept_ = 0;
 };
 
 }  // namespace hls4pc::systemc

@@ -49,13 +49,11 @@ SimResult simulate(const graph::Graph& g, const std::vector<std::uint64_t>& dept
         const auto& c = g.channels[i];
         fifos.push_back(std::make_unique<FifoChannel>(c.name, c.words_per_token, depths[i]));
     }
-    std::vector<kernels::Frame> scores, frame0(opt.capture_frame0 ? g.channels.size() : 0);
     std::vector<std::vector<kernels::Frame>> taps(g.channels.size());
     if (with_data) {
-        fifos[g.score_channel]->tap(&taps[g.score_channel], false);
-        if (opt.capture_frame0)
-            for (std::size_t i = 0; i < g.channels.size(); ++i)
-                if ((int)i != g.score_channel) fifos[i]->tap(&taps[i], true);
+        fifos[g.score_channel]->tap(&taps[g.score_channel], opt.frames);
+        for (std::size_t i = 0; opt.capture_frames && i < g.channels.size(); ++i)
+            if ((int)i != g.score_channel) fifos[i]->tap(&taps[i], opt.capture_frames);
     }
 
     auto source = std::make_unique<SourceModule>("source", timing::source_schedule(g), fifos[g.input_channel].get(),
@@ -162,11 +160,11 @@ SimResult simulate(const graph::Graph& g, const std::vector<std::uint64_t>& dept
     if (with_data) {
         auto& sc = taps[g.score_channel];
         for (std::size_t f = 0; f < result.frames.size() && f < sc.size(); ++f) result.frames[f].scores = sc[f];
-        if (opt.capture_frame0) {
-            result.frame0_streams.resize(g.channels.size());
+        const std::uint64_t kept = std::min(opt.capture_frames, (std::uint64_t)result.frames.size());
+        result.captured_streams.assign(kept, std::vector<kernels::Frame>(g.channels.size()));
+        for (std::uint64_t f = 0; f < kept; ++f)
             for (std::size_t i = 0; i < g.channels.size(); ++i)
-                if (!taps[i].empty()) result.frame0_streams[i] = taps[i][0];
-        }
+                if (f < taps[i].size()) result.captured_streams[f][i] = taps[i][f];
     }
     // Modules go while their context is current.
     sink.reset();

@@ -18,7 +18,7 @@ struct SimOptions {
     // no values and no kernel runs (the latency models do not depend on the data).
     const std::vector<kernels::Frame>* clouds = nullptr;
     report::VcdWriter* vcd = nullptr;  // FIFO occupancy and stage states
-    bool capture_frame0 = false;       // keep every channel's values of frame 0
+    std::uint64_t capture_frames = 0;  // keep every channel's values of the first N frames
     std::uint64_t max_cycles = 0;      // 0 = until done or stuck
 };
 

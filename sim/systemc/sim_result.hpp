@@ -50,7 +50,8 @@ struct SimResult {
     std::vector<StageStats> stages;
     std::vector<FifoStats> fifos;
     std::vector<FrameTiming> frames;
-    std::vector<std::vector<std::int64_t>> frame0_streams;  // per channel, when captured
+    // [frame][channel]: every channel's values of the first SimOptions::capture_frames frames
+    std::vector<std::vector<std::vector<std::int64_t>>> captured_streams;
 
     // Steady-state cycles between frame completions (the mean interval after the first
     // frame; the latency when only one frame ran).

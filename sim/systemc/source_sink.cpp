@@ -26,12 +26,12 @@ void SourceModule::run() {
                     for (std::uint64_t c = 0; c < s.count; ++c) {
                         activity_.set(StageState::Busy);
                         sc_core::wait(cycles(s.cycles));
-                        Token t{(std::uint32_t)f, {}};
                         if (cloud) {
-                            t.values.assign(cloud->begin() + next_value, cloud->begin() + next_value + 3);
+                            out_->write((std::uint32_t)f, cloud->data() + next_value, 3, activity_);
                             next_value += 3;
+                        } else {
+                            out_->write((std::uint32_t)f, nullptr, 0, activity_);
                         }
-                        out_->write(std::move(t), activity_);
                         if (first) (*timing_)[f].first_in = now_cycles();
                         first = false;
                     }
@@ -52,9 +52,10 @@ SinkModule::SinkModule(const sc_core::sc_module_name& name, FifoChannel* in, std
 
 void SinkModule::run() {
     for (std::uint64_t f = 0; f < frames_; ++f) {
+        kernels::Frame first;
         for (std::uint64_t i = 0; i < tokens_per_frame_; ++i) {
-            Token t = in_->read(activity_, StageState::Idle);
-            if (!t.values.empty() && i == 0) (*timing_)[f].predicted = t.values[0];
+            in_->read(activity_, StageState::Idle, i == 0 ? &first : nullptr);
+            if (i == 0 && !first.empty()) (*timing_)[f].predicted = first[0];
         }
         (*timing_)[f].last_out = now_cycles();
         ++frames_done_;

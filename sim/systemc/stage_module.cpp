@@ -39,7 +39,7 @@ void StageModule::run() {
                 for (const auto& s : ph.body)
                     for (std::uint64_t c = 0; c < s.count; ++c) do_step(s, (std::uint32_t)f, first_read, first_write);
         for (std::size_t p = 0; p < 2; ++p)
-            if (!outbox_[p].empty() || !pending_[p].empty())
+            if (outbox_pos_[p] < outbox_[p].size() || !pending_[p].empty())
                 throw std::logic_error(activity_.name() + ": frame " + std::to_string(f) +
                                        " ended with unsent outputs or unused inputs (latency model and kernel disagree)");
         ++frames_done_;
@@ -51,10 +51,10 @@ void StageModule::run() {
 void StageModule::do_step(const timing::Step& s, std::uint32_t frame, bool& first_read, bool& first_write) {
     for (std::size_t p = 0; p < in_.size(); ++p)
         for (std::uint32_t j = 0; j < s.reads[p]; ++j) {
-            Token t = in_[p].fifo->read(activity_, first_read ? StageState::Idle : StageState::StallIn);
+            in_[p].fifo->read(activity_, first_read ? StageState::Idle : StageState::StallIn,
+                              kernel_ ? &pending_[p] : nullptr);
             first_read = false;
             ++tokens_in_;
-            if (kernel_) pending_[p].insert(pending_[p].end(), t.values.begin(), t.values.end());
         }
     if (s.cycles) {
         activity_.set(StageState::Busy);
@@ -65,13 +65,16 @@ void StageModule::do_step(const timing::Step& s, std::uint32_t frame, bool& firs
     if (kernel_ && (!pending_[0].empty() || !pending_[1].empty())) {
         std::array<const kernels::Frame*, 2> in{nullptr, nullptr};
         for (std::size_t p = 0; p < in_.size(); ++p) in[p] = &pending_[p];
-        std::array<kernels::Frame, 2> out;
-        kernel_->run(in, out, per_frame_[frame]);
+        kernel_->run(in, kernel_out_, per_frame_[frame]);
         for (std::size_t p = 0; p < out_.size(); ++p) {
             if (!out_[p].fifo) continue;
-            const std::size_t v = (std::size_t)out_[p].values_per_token;
-            for (std::size_t i = 0; i < out[p].size(); i += v)
-                outbox_[p].push_back(Token{frame, kernels::Frame(out[p].begin() + i, out[p].begin() + i + v)});
+            auto& box = outbox_[p];
+            if (outbox_pos_[p] == box.size()) {  // all sent: take the new values whole
+                box.swap(kernel_out_[p]);
+                outbox_pos_[p] = 0;
+            } else {
+                box.insert(box.end(), kernel_out_[p].begin(), kernel_out_[p].end());
+            }
         }
         for (auto& pend : pending_) pend.clear();
     }
@@ -86,14 +89,17 @@ void StageModule::do_step(const timing::Step& s, std::uint32_t frame, bool& firs
         for (std::uint32_t j = 0; j < s.writes[p]; ++j) {
             ++tokens_out_;
             if (!out_[p].fifo) continue;
-            Token t{frame, {}};
-            if (kernel_) {
-                if (outbox_[p].empty())
-                    throw std::logic_error(activity_.name() + ": the latency model writes a token the kernel did not produce");
-                t = std::move(outbox_[p].front());
-                outbox_[p].pop_front();
+            if (!kernel_) {
+                out_[p].fifo->write(frame, nullptr, 0, activity_);
+                continue;
             }
-            out_[p].fifo->write(std::move(t), activity_);
+            const std::size_t v = (std::size_t)out_[p].values_per_token;
+            if (outbox_pos_[p] + v > outbox_[p].size())
+                throw std::logic_error(activity_.name() + ": the latency model writes a token the kernel did not produce");
+            // (write() copies the values before it returns; the outbox is not touched while
+            // this process waits in it.)
+            out_[p].fifo->write(frame, outbox_[p].data() + outbox_pos_[p], v, activity_);
+            outbox_pos_[p] += v;
         }
 }
 

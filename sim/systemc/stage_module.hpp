@@ -53,7 +53,10 @@ private:
     Activity activity_;
     std::vector<functional::StageCounters> per_frame_;
     std::array<kernels::Frame, 2> pending_;      // values read since the last kernel call
-    std::array<std::deque<Token>, 2> outbox_;    // tokens computed, not yet written
+    // Values computed, not yet written: outbox_[p] from outbox_pos_[p] on (whole tokens).
+    std::array<kernels::Frame, 2> outbox_;
+    std::array<std::size_t, 2> outbox_pos_{};
+    std::array<kernels::Frame, 2> kernel_out_;   // the kernel's output buffers (reused)
     std::uint64_t frames_done_ = 0, tokens_in_ = 0, tokens_out_ = 0;
 };
 

@@ -42,17 +42,23 @@ TEST_CASE("run on synthetic clouds: report keys, dumps, VCD, and --functional's 
     CHECK(j.contains("overflows"));
     CHECK(j.contains("knn_inf_hazards"));
 
-    // Dumps: one per channel plus a manifest; each parses with its lanes and width, and the
-    // input stream holds 512 points.
-    const auto manifest = nlohmann::json::parse(testsupport::slurp(dumps + "/streams.json"));
-    CHECK(manifest.size() == j["fifos"].size());
-    for (const auto& m : manifest) {
-        const auto words = hls4pc::fx::read_hex_dump(dumps + "/" + m["file"].get<std::string>(), m["lanes"].get<int>(),
-                                                     hls4pc::fx::Format::parse(m["format"].get<std::string>()).width);
-        CHECK(words.size() == m["words"].get<std::size_t>());
-    }
-    CHECK(manifest[0]["channel"] == "input->points.split");
-    CHECK(manifest[0]["words"] == 512);
+    // Dumps: one per channel and frame plus a manifest; each parses with its lanes and
+    // width, and the input stream holds 512 points.
+    const auto manifest = nlohmann::json::parse(testsupport::slurp(dumps + "/manifest.json"));
+    CHECK(manifest["frames"] == 2);
+    CHECK(manifest["source"] == "systemc");
+    const auto& streams = manifest["streams"];
+    CHECK(streams.size() == j["fifos"].size());
+    for (int f = 0; f < 2; ++f)
+        for (const auto& m : streams) {
+            const std::string file = dumps + "/" + std::to_string(f) + "/" + m["file"].get<std::string>();
+            const auto words = hls4pc::fx::read_hex_dump(file, m["lanes"].get<int>(),
+                                                         hls4pc::fx::Format::parse(m["format"].get<std::string>()).width);
+            CHECK(words.size() == m["words"].get<std::size_t>());
+        }
+    CHECK(streams[0]["file"] == "000_input_out0.hex");
+    CHECK(streams[0]["channel"] == "input->points.split");
+    CHECK(streams[0]["words"] == 512);
 
     // VCD: a header GTKWave reads, with FIFO and stage variables and value changes.
     const std::string v = testsupport::slurp(vcd);

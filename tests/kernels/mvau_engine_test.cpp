@@ -13,6 +13,10 @@
 
 using namespace hls4pc;
 using namespace hls4pc::kernels;
+
+// These tests pin the float/double GEMM selection and its bounds; the int8 kernel, which
+// the engine prefers on CPUs with AVX-512 VNNI, has its own (tests/kernels/mvau_int8_test.cpp).
+static const MvauEngine::Options kFloatPaths{false};
 using arith_test::uniform;
 using Path = MvauEngine::Path;
 
@@ -121,7 +125,7 @@ TEST_CASE("mvau engine: 800 random configurations give mvau_layer's bits and cou
         const Frame in = random_or_extreme(rng, c.input, (std::size_t)uniform(rng, 1, 5) * c.in_channels);
         for (MvauVariant v : {MvauVariant::Conv, MvauVariant::Fc}) {
             c.variant = v;
-            MvauEngine e(c, w);
+            MvauEngine e(c, w, kFloatPaths);
             MvauCounters ref_cnt, got_cnt;
             const Frame ref = mvau_layer(c, w, in, &ref_cnt);
             Frame got;
@@ -157,7 +161,7 @@ TEST_CASE("mvau engine: the default 8-bit pipeline formats take the float GEMM, 
             const auto m = k == 0 ? std::vector<std::int64_t>(256 * 256, -128)
                                   : arith_test::random_raws(rng, c.weight, 256 * 256);
             const MvauWeights w = mvau_pack_weights(c, m, arith_test::random_raws(rng, c.bias, 256));
-            MvauEngine e(c, w);
+            MvauEngine e(c, w, kFloatPaths);
             INFO(e.path_reason());
             REQUIRE(e.fast_path());
             CHECK(e.path() == Path::FloatGemm);
@@ -174,7 +178,7 @@ TEST_CASE("mvau engine: the default 8-bit pipeline formats take the float GEMM, 
         r.mul = library_format(16, 4);  // 12 fractional bits < 14 of the product: rounds
         const MvauWeights w = mvau_pack_weights(r, arith_test::random_raws(rng, r.weight, 256 * 256),
                                                 arith_test::random_raws(rng, r.bias, 256));
-        MvauEngine e(r, w);
+        MvauEngine e(r, w, kFloatPaths);
         CHECK_FALSE(e.fast_path());
         CHECK(e.path() == Path::Reference);
         CHECK_THAT(e.path_reason(), Catch::Contains("Mul") && Catch::Contains("round"));
@@ -201,7 +205,7 @@ TEST_CASE("mvau engine: the path changes exactly at the float and Acc bounds, bi
             const MvauConfig c = pipeline_config(cin, 2, 1, 1, v);
             const MvauWeights w =
                 mvau_pack_weights(c, std::vector<std::int64_t>((std::size_t)2 * cin, -128), {127, -128});
-            MvauEngine e(c, w);
+            MvauEngine e(c, w, kFloatPaths);
             INFO(e.path_reason());
             CHECK(e.path() == (cin == 1023 ? Path::FloatGemm : Path::DoubleGemm));
             const Frame in((std::size_t)3 * cin, -128);
@@ -218,7 +222,7 @@ TEST_CASE("mvau engine: the path changes exactly at the float and Acc bounds, bi
             MvauConfig c = pipeline_config(4, 2, 2, 2, v);
             c.acc = library_format(acc_w, acc_w - 14);
             const MvauWeights w = mvau_pack_weights(c, std::vector<std::int64_t>(8, -128), {0, 0});
-            MvauEngine e(c, w);
+            MvauEngine e(c, w, kFloatPaths);
             INFO(e.path_reason());
             CHECK(e.fast_path() == (acc_w == 18));
             if (acc_w == 17) CHECK_THAT(e.path_reason(), Catch::Contains("Acc"));
@@ -237,7 +241,7 @@ TEST_CASE("mvau engine: the path changes exactly at the float and Acc bounds, bi
             s.weight = fx::Format::make(1, 1, false);  // ap_ufixed<1,1>: raws 0 and 1
             s.mul = fx::Format::make(8, 1, true, fx::Quant::RND_ZERO, ov);
             const MvauWeights sw = mvau_pack_weights(s, {1, 1, 0, 1}, {3, -3});
-            MvauEngine se(s, sw);
+            MvauEngine se(s, sw, kFloatPaths);
             INFO(se.path_reason());
             CHECK(se.fast_path() == (ov == fx::Overflow::SAT));
             const Frame in = {-128, -128, 127, -5, -128, 0};
@@ -255,7 +259,7 @@ TEST_CASE("mvau engine: the path changes exactly at the float and Acc bounds, bi
         CHECK_FALSE(MvauEngine(c, w).fast_path());
         // ... but with the actual weights in (-128, 128) every product fits: fast path.
         w = mvau_pack_weights(c, {-127, 3, 5, 7, 1, 2, 3, 127}, {0, 0});
-        MvauEngine e(c, w);
+        MvauEngine e(c, w, kFloatPaths);
         CHECK(e.fast_path());
         const Frame in = {-128, 127, -128, 127, -1, -128, 0, 127};
         MvauCounters rc, gc;
@@ -293,7 +297,7 @@ TEST_CASE("mvau engine: every output mode and shift on the fast path, all input 
                         c.output = fx::Format::make(out_w, out_w - (acc_frac - drop), is_signed, q, ov);
                         const MvauWeights w =
                             mvau_pack_weights(c, {1, -1}, arith_test::random_raws(rng, c.bias, 2));
-                        MvauEngine e(c, w);
+                        MvauEngine e(c, w, kFloatPaths);
                         REQUIRE(e.fast_path());
                         MvauCounters rc, gc;
                         Frame got;
@@ -326,7 +330,7 @@ TEST_CASE("mvau engine: unsigned formats and a full 32-bit unsigned Acc", "[kern
                 std::vector<std::int64_t> m = arith_test::random_raws(rng, c.weight, 160 * 4);
                 std::fill(m.begin(), m.begin() + 160, 255);
                 const MvauWeights w = mvau_pack_weights(c, m, arith_test::random_raws(rng, c.bias, 4));
-                MvauEngine e(c, w);
+                MvauEngine e(c, w, kFloatPaths);
                 INFO(e.path_reason());
                 REQUIRE(e.path() == Path::DoubleGemm);
                 Frame in = arith_test::random_raws(rng, c.input, 3 * 160);
@@ -360,7 +364,7 @@ TEST_CASE("mvau engine: counters add across calls, split calls give one call's b
         const MvauConfig& c = which == 0 ? fast : slow;
         const auto m = arith_test::random_raws(rng, c.weight, (std::size_t)c.in_channels * c.out_channels);
         const MvauWeights w = mvau_pack_weights(c, m, bias);
-        MvauEngine e(c, w);
+        MvauEngine e(c, w, kFloatPaths);
         INFO(e.path_reason());
         CHECK(e.fast_path() == (which == 0));
         const std::size_t pixels = 23;
@@ -422,7 +426,7 @@ TEST_CASE("mvau engine: invalid configs, weights and inputs fail as in mvau_laye
     for (MvauVariant v : {MvauVariant::Conv, MvauVariant::Fc}) {
         MvauConfig c = pipeline_config(8, 6, 2, 4, v);  // NF 3
         const MvauWeights w = mvau_pack_weights(c, std::vector<std::int64_t>(48, 1), std::vector<std::int64_t>(6, 2));
-        MvauEngine e(c, w);
+        MvauEngine e(c, w, kFloatPaths);
         Frame out;
         // Size.
         const Frame short_in(13, 0);
@@ -463,7 +467,7 @@ TEST_CASE("mvau engine: a saturating Acc that provably never overflows takes the
             c.output = fx::Format::make(8, 4, true, fx::Quant::RND_CONV, fx::Overflow::SAT);
             const MvauWeights w = mvau_pack_weights(c, arith_test::random_raws(rng, c.weight, 64 * 32),
                                                     arith_test::random_raws(rng, c.bias, 32));
-            MvauEngine e(c, w);
+            MvauEngine e(c, w, kFloatPaths);
             INFO(e.path_reason());
             CHECK(e.fast_path());
             const Frame in = arith_test::random_raws(rng, c.input, 16 * 64);
@@ -475,7 +479,7 @@ TEST_CASE("mvau engine: a saturating Acc that provably never overflows takes the
             // A narrow saturating Acc that can overflow keeps the ordered loop.
             MvauConfig n = c;
             n.acc = fx::Format::make(16, 4, true, fx::Quant::RND_CONV, ov);
-            MvauEngine ne(n, w);
+            MvauEngine ne(n, w, kFloatPaths);
             CHECK_FALSE(ne.fast_path());
             MvauCounters nrc, ngc;
             Frame ngot;

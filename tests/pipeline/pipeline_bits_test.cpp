@@ -76,14 +76,15 @@ TEST_CASE("the frame-0 streams of a run are the functional path's streams", "[pi
     systemc::SimOptions o;
     o.frames = 2;
     o.clouds = &clouds;
-    o.capture_frame0 = true;
+    o.capture_frames = 1;
     const auto r = systemc::simulate(g, systemc::resolve_depths(g), o);
     REQUIRE(r.completed);
-    REQUIRE(r.frame0_streams.size() == g.channels.size());
+    REQUIRE(r.captured_streams.size() == 1);
+    REQUIRE(r.captured_streams[0].size() == g.channels.size());
     for (std::size_t i = 0; i < g.channels.size(); ++i) {
         INFO(g.channels[i].name);
-        CHECK(r.frame0_streams[i] == streams[i]);
-        CHECK(r.frame0_streams[i].size() == g.channels[i].tokens_per_frame * g.channels[i].values_per_token);
+        CHECK(r.captured_streams[0][i] == streams[i]);
+        CHECK(r.captured_streams[0][i].size() == g.channels[i].tokens_per_frame * g.channels[i].values_per_token);
     }
-    CHECK(r.frame0_streams[g.input_channel] == clouds[0]);
+    CHECK(r.captured_streams[0][g.input_channel] == clouds[0]);
 }

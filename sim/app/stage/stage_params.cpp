@@ -1,5 +1,6 @@
 #include "app/stage/stage_params.hpp"
 
+#include <filesystem>
 #include <fstream>
 
 #include "util/error.hpp"
@@ -7,14 +8,29 @@
 namespace hls4pc::app::stage {
 
 StageParams StageParams::load(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, expected a JSON parameter file");
+    if (std::filesystem::file_size(path, ec) > (1u << 20) && !ec)
+        throw InputError(path + ": " + std::to_string(std::filesystem::file_size(path, ec)) +
+                         " bytes, expected a JSON parameter file of at most 1 MiB");
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open the parameter file");
     nlohmann::json j;
+    // nlohmann keeps the last of two equal keys silently: note them while parsing.
+    std::set<std::string> keys;
+    std::string twice;
+    const auto note_keys = [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+        if (event == nlohmann::json::parse_event_t::key && depth == 1 && parsed.is_string() &&
+            !keys.insert(parsed.get<std::string>()).second && twice.empty())
+            twice = parsed.get<std::string>();
+        return true;
+    };
     try {
-        j = nlohmann::json::parse(in);
+        j = nlohmann::json::parse(in, note_keys);
     } catch (const nlohmann::json::parse_error& e) {
         throw InputError(path + ": not valid JSON (" + std::string(e.what()) + ")");
     }
+    if (!twice.empty()) throw InputError(path + ": key '" + twice + "' given twice, expected each key once");
     if (!j.is_object()) throw InputError(path + ": expected a JSON object of parameter names and values");
     return StageParams(std::move(j), path);
 }
@@ -35,6 +51,9 @@ int StageParams::integer(const std::string& key) {
     const nlohmann::json* v = find(key);
     if (!v) throw InputError(file_ + ": missing key '" + key + "' (an integer)");
     if (!v->is_number_integer()) fail(key, v->dump(), "an integer");
+    // Above INT64_MAX an unsigned value would wrap to a negative long long.
+    if (v->is_number_unsigned() && v->get<unsigned long long>() > (1ull << 30))
+        fail(key, v->dump(), "an integer of magnitude below 2^30");
     const long long x = v->get<long long>();
     if (x < -(1LL << 30) || x > (1LL << 30)) fail(key, v->dump(), "an integer of magnitude below 2^30");
     return (int)x;
@@ -46,7 +65,9 @@ bool StageParams::boolean(const std::string& key, bool fallback) {
     const nlohmann::json* v = find(key);
     if (!v) return fallback;
     if (v->is_boolean()) return v->get<bool>();
-    if (v->is_number_integer() && (v->get<long long>() == 0 || v->get<long long>() == 1)) return v->get<long long>() == 1;
+    if (v->is_number_unsigned() && v->get<unsigned long long>() <= 1) return v->get<unsigned long long>() == 1;
+    if (v->is_number_integer() && !v->is_number_unsigned() && (v->get<long long>() == 0 || v->get<long long>() == 1))
+        return v->get<long long>() == 1;
     fail(key, v->dump(), "true/false (or 1/0)");
 }
 

@@ -1,0 +1,164 @@
+#include "check/dump_directory.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "fixed/hex_dump.hpp"
+#include "util/atomic_file.hpp"
+#include "util/error.hpp"
+
+namespace hls4pc::check {
+
+std::vector<DumpStream> dump_streams(const graph::Graph& g, std::vector<int>* channel_of) {
+    std::vector<int> order(g.channels.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = (int)i;
+    // Producers in topological order (the source first), then by output port.
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        const auto& ca = g.channels[a];
+        const auto& cb = g.channels[b];
+        return std::pair(ca.producer, ca.producer_port) < std::pair(cb.producer, cb.producer_port);
+    });
+    const int digits = std::max<int>(3, (int)std::to_string(order.size() - 1).size());
+    std::vector<DumpStream> out;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const auto& c = g.channels[order[i]];
+        DumpStream s;
+        s.index = (int)i;
+        s.stage = c.producer < 0 ? "input" : g.stages[c.producer].name;
+        s.kind = c.producer < 0 ? "source" : g.stages[c.producer].kind();
+        s.port = "out" + std::to_string(c.producer_port);
+        s.consumer = c.consumer < 0 ? "output" : g.stages[c.consumer].name;
+        s.consumer_port = "in" + std::to_string(c.consumer_port);
+        s.channel = c.name;
+        s.lanes = c.lanes;
+        s.format = c.format;
+        s.words = c.tokens_per_frame * (std::uint64_t)c.words_per_token;
+        std::string idx = std::to_string(i);
+        idx.insert(0, (std::size_t)std::max<int>(0, digits - (int)idx.size()), '0');
+        s.file = idx + "_" + s.stage + "_" + s.port + ".hex";
+        out.push_back(std::move(s));
+    }
+    if (channel_of) *channel_of = order;
+    return out;
+}
+
+std::string dump_stream_path(std::uint64_t frame, const DumpStream& s) { return std::to_string(frame) + "/" + s.file; }
+
+void write_dump_directory(StagedDirectory& out, const graph::Graph& g,
+                          const std::vector<std::vector<kernels::Frame>>& frames, const std::string& source) {
+    std::vector<int> channel_of;
+    const auto streams = dump_streams(g, &channel_of);
+    for (std::size_t f = 0; f < frames.size(); ++f)
+        for (const auto& s : streams) {
+            const auto& values = frames[f].at((std::size_t)channel_of[(std::size_t)s.index]);
+            if (values.size() != s.words * (std::uint64_t)s.lanes)
+                throw std::logic_error("dump of " + s.channel + " frame " + std::to_string(f) + ": " +
+                                       std::to_string(values.size()) + " values, the graph says " +
+                                       std::to_string(s.words * (std::uint64_t)s.lanes));
+            fx::write_hex_dump(out.path(dump_stream_path(f, s)), kernels::pack(values, s.lanes, s.format));
+        }
+    nlohmann::json m = {{"schema", kDumpSchema},     {"model", g.model_name}, {"hw", g.hw_name},
+                        {"weights", g.weights_source}, {"source", source},     {"frames", frames.size()}};
+    auto& arr = m["streams"] = nlohmann::json::array();
+    for (const auto& s : streams)
+        arr.push_back({{"index", s.index},
+                       {"file", s.file},
+                       {"stage", s.stage},
+                       {"kind", s.kind},
+                       {"port", s.port},
+                       {"consumer", s.consumer},
+                       {"consumer_port", s.consumer_port},
+                       {"channel", s.channel},
+                       {"lanes", s.lanes},
+                       {"format", s.format.str()},
+                       {"lane_bits", s.format.width},
+                       {"word_bits", s.lanes * s.format.width},
+                       {"words", s.words}});
+    write_file_atomically(out.path(kDumpManifest), [&](std::ostream& o) { o << m.dump(2) << "\n"; });
+}
+
+namespace {
+
+[[noreturn]] void bad(const std::string& where, const std::string& what) { throw InputError(where + ": " + what); }
+
+template <typename T>
+T field(const nlohmann::json& j, const char* key, const std::string& where, T lo, T hi) {
+    if (!j.contains(key)) bad(where, std::string("missing field '") + key + "'");
+    const auto& v = j[key];
+    if (!v.is_number_integer()) bad(where + "." + key, "got " + v.dump() + ", expected an integer");
+    const auto n = v.get<long long>();
+    if (n < (long long)lo || n > (long long)hi)
+        bad(where + "." + key, "got " + std::to_string(n) + ", expected " + std::to_string(lo) + ".." + std::to_string(hi));
+    return (T)n;
+}
+
+std::string optional_text(const nlohmann::json& j, const char* key) {
+    return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
+}
+
+std::string text(const nlohmann::json& j, const char* key, const std::string& where) {
+    if (!j.contains(key)) bad(where, std::string("missing field '") + key + "'");
+    if (!j[key].is_string()) bad(where + "." + key, "got " + j[key].dump() + ", expected a string");
+    return j[key].get<std::string>();
+}
+
+}  // namespace
+
+DumpManifest read_dump_manifest(const std::string& dir) {
+    const std::string path = dir + "/" + kDumpManifest;
+    std::ifstream in(path);
+    if (!in) throw InputError(path + ": cannot open (a dump directory holds the manifest.json `run --dump-dir` writes)");
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::parse_error& e) {
+        throw InputError(path + ": not valid JSON (" + e.what() + ")");
+    }
+    if (!j.is_object()) bad(path, "expected a JSON object");
+    if (text(j, "schema", path) != kDumpSchema)
+        bad(path + ".schema", "got '" + j["schema"].get<std::string>() + "', expected '" + kDumpSchema + "'");
+    DumpManifest m;
+    m.dir = dir;
+    m.frames = field<std::uint64_t>(j, "frames", path, 1, 1000000);
+    m.model = optional_text(j, "model");
+    m.hw = optional_text(j, "hw");
+    m.weights = optional_text(j, "weights");
+    m.source = optional_text(j, "source");
+    if (!j.contains("streams") || !j["streams"].is_array() || j["streams"].empty())
+        bad(path + ".streams", "expected a non-empty array of streams");
+    for (std::size_t i = 0; i < j["streams"].size(); ++i) {
+        const auto& e = j["streams"][i];
+        const std::string where = path + ".streams[" + std::to_string(i) + "]";
+        if (!e.is_object()) bad(where, "expected an object");
+        DumpStream s;
+        s.index = (int)i;
+        s.file = text(e, "file", where);
+        if (s.file.empty() || s.file.find('/') != std::string::npos || s.file.find('\\') != std::string::npos ||
+            s.file == "." || s.file == "..")
+            bad(where + ".file", "got '" + s.file + "', expected a file name inside the frame directory");
+        s.stage = text(e, "stage", where);
+        s.port = text(e, "port", where);
+        s.kind = optional_text(e, "kind");
+        s.consumer = optional_text(e, "consumer");
+        s.consumer_port = optional_text(e, "consumer_port");
+        s.channel = optional_text(e, "channel");
+        s.lanes = field<int>(e, "lanes", where, 1, 1 << 16);
+        try {
+            s.format = fx::Format::parse(text(e, "format", where));
+        } catch (const InputError& err) {
+            bad(where + ".format", err.what());
+        }
+        if ((long long)s.lanes * s.format.width > (1 << 20))
+            bad(where, std::to_string(s.lanes) + " lanes of " + std::to_string(s.format.width) +
+                           " bits exceed the 2^20-bit word limit");
+        s.words = field<std::uint64_t>(e, "words", where, 0, std::uint64_t(1) << 40);
+        for (const auto& o : m.streams)
+            if (o.file == s.file) bad(where + ".file", "'" + s.file + "' appears twice");
+        m.streams.push_back(std::move(s));
+    }
+    return m;
+}
+
+}  // namespace hls4pc::check

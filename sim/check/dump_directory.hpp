@@ -1,0 +1,61 @@
+// A dump directory: every stream between stages of the first N frames, one hex dump a
+// stream (docs/dump-format.md), laid out as
+//   <dir>/manifest.json              what each stream is (stage, port, lanes, format, words)
+//   <dir>/<frame>/<index>_<stage>_<port>.hex
+// Streams are named after the stage and output port that write them, `input` being the
+// point source; <index> is the stream's place in dataflow order (producers in topological
+// order), zero-padded, so a directory listing reads upstream to downstream. This is what
+// `run --dump-dir` writes and `crosscheck --expected-dir` reads (docs/crosscheck.md).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fixed/format.hpp"
+#include "graph/graph.hpp"
+#include "kernels/kernel_common.hpp"
+#include "util/staged_directory.hpp"
+
+namespace hls4pc::check {
+
+inline constexpr const char* kDumpManifest = "manifest.json";
+inline constexpr const char* kDumpSchema = "hls4pc-sim/dump/1";
+
+struct DumpStream {
+    int index = 0;          // dataflow order
+    std::string file;       // "<index>_<stage>_<port>.hex", relative to a frame directory
+    std::string stage;      // producer stage ("input" for the point source)
+    std::string kind;       // the producer's kind ("source", "mvau", ...)
+    std::string port;       // "out0", "out1", ...
+    std::string consumer;   // the stage reading it ("output" for the label sink)
+    std::string consumer_port;  // "in0", ...
+    std::string channel;    // the graph's channel name (hw config fifo.depths key)
+    int lanes = 1;
+    fx::Format format;      // of each lane
+    std::uint64_t words = 0;  // a frame
+};
+
+struct DumpManifest {
+    std::string dir;  // where it was read from (errors)
+    std::string model, hw, weights, source;
+    std::uint64_t frames = 0;
+    std::vector<DumpStream> streams;  // in dataflow order
+};
+
+// The streams of a graph in dataflow order; `channel_of[i]` is the graph channel of stream i.
+std::vector<DumpStream> dump_streams(const graph::Graph& g, std::vector<int>* channel_of = nullptr);
+
+// frames[f][c]: the values of graph channel c in frame f (as the functional path and the
+// SystemC taps give them). `source` says which ran ("systemc", "functional"). Writes into
+// the staging directory; the caller commits it, so the directory appears whole or not at all.
+void write_dump_directory(StagedDirectory& out, const graph::Graph& g,
+                          const std::vector<std::vector<kernels::Frame>>& frames, const std::string& source);
+
+// Reads and validates <dir>/manifest.json; errors name the file, the stream and the field.
+DumpManifest read_dump_manifest(const std::string& dir);
+
+// "<frame>/<file>".
+std::string dump_stream_path(std::uint64_t frame, const DumpStream& s);
+
+}  // namespace hls4pc::check

@@ -1,0 +1,47 @@
+// `export-hls`: what an HLS project of the accelerator needs from a trained model and a
+// folding (docs/export-hls.md):
+//   config.h                 #defines per stage: channels, pixels, PE, SIMD, every format
+//                            (bits, int bits, sign, AP_ quantization and overflow mode),
+//                            memory depths, expected cycles from the latency models
+//   weights.h                includes every layer's header
+//   <ident>_params.h         one MVAU layer's memories as initialised arrays:
+//                            weights ap_uint<P> [PE][SIMD][WMEM], biases ap_uint<P> [PE][TMEM]
+//   hex/<ident>_weights.hex  the same memories, one entry a line, in pe, simd, tile order
+//   hex/<ident>_bias.hex     (biases: pe, then nf) — the dump format, raw two's complement
+//   manifest.json            what each layer's files hold (read back by read_hls_export)
+// <ident> is the stage name as a C identifier ("s1.pre0.net1" -> s1_pre0_net1); macros use
+// it in upper case. The layout is spec section 3's: weight (o, c) at
+// [o % PE][c % SIMD][(o / PE) * SF + c / SIMD], bias o at [o % PE][o / PE].
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "graph/graph.hpp"
+#include "kernels/mvau.hpp"
+#include "timing/estimate.hpp"
+#include "util/staged_directory.hpp"
+
+namespace hls4pc::hls {
+
+inline constexpr const char* kExportManifest = "manifest.json";
+inline constexpr const char* kExportSchema = "hls4pc-sim/hls-export/1";
+
+// "s1.pre0.net1" -> "s1_pre0_net1": every character outside [A-Za-z0-9_] becomes '_', a
+// leading digit gets a 'L' before it.
+std::string c_identifier(const std::string& stage_name);
+
+// Writes the files above into `out` (the caller commits). `e` is timing::estimate(g).
+void write_hls_export(StagedDirectory& out, const graph::Graph& g, const timing::Estimate& e);
+
+// One layer as read back from an export: its shape and formats from the manifest, its
+// memories from the hex files (raws sign-extended as their formats say).
+struct ExportedLayer {
+    std::string stage, layer;
+    kernels::MvauConfig config;  // channels, PE, SIMD and the six formats
+    kernels::MvauWeights memories;
+};
+// Throws InputError naming the file (and line) that does not match the manifest.
+std::vector<ExportedLayer> read_hls_export(const std::string& dir);
+
+}  // namespace hls4pc::hls
