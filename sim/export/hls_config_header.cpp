@@ -10,11 +10,6 @@ namespace hls4pc::hls {
 
 namespace {
 
-std::string upper(std::string s) {
-    for (char& c : s) c = (char)std::toupper((unsigned char)c);
-    return s;
-}
-
 // One block of #defines under a prefix, names padded into a column.
 class Defines {
 public:
@@ -155,7 +150,7 @@ std::string config_header(const graph::Graph& g, const timing::Estimate& e) {
     for (std::size_t i = 0; i < g.stages.size(); ++i) {
         const auto& s = g.stages[i];
         out << "\n// " << s.name << " (" << s.kind() << (s.layer.empty() ? "" : ", layer " + s.layer) << ")\n";
-        d.prefix(upper(c_identifier(s.name)));
+        d.prefix(macro_prefix(s.name));
         stage_defines(d, s);
         d.add("CYCLES", e.stages[i].cycles_per_frame, "a frame, never stalled");
         d.add("LAST_OUT_CYCLE", e.stages[i].last_out, "its last output, one frame alone");

@@ -30,6 +30,8 @@ inline constexpr const char* kExportSchema = "hls4pc-sim/hls-export/1";
 // "s1.pre0.net1" -> "s1_pre0_net1": every character outside [A-Za-z0-9_] becomes '_', a
 // leading digit gets a 'L' before it.
 std::string c_identifier(const std::string& stage_name);
+// The identifier in upper case: the prefix of the stage's macros ("S1_PRE0_NET1").
+std::string macro_prefix(const std::string& stage_name);
 
 // Writes the files above into `out` (the caller commits). `e` is timing::estimate(g).
 void write_hls_export(StagedDirectory& out, const graph::Graph& g, const timing::Estimate& e);

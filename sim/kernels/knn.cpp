@@ -1,5 +1,6 @@
 #include "kernels/knn.hpp"
 
+#include <algorithm>
 #include <memory>
 
 #include "util/error.hpp"
@@ -96,31 +97,39 @@ struct EngineT final : KnnEngine::Impl {
                 out.push_back(idx_[(std::size_t)k]);
             }
         } else {
-            for (int k = 0; k < k_max; ++k) {
-                kd_[(std::size_t)k] = inf_;
-                ki_[(std::size_t)k] = 0;
-                kf_[(std::size_t)k] = 0;
-            }
-            for (int i = 0; i < n; ++i) {
-                const D d = unit_.d2(i, c.distance);
-                for (int k = 0; k < k_max; ++k) {
-                    if (d < kd_[(std::size_t)k]) {
-                        for (int m = k_max - 1; m > k; --m) {
-                            kd_[(std::size_t)m] = kd_[(std::size_t)m - 1];
-                            ki_[(std::size_t)m] = ki_[(std::size_t)m - 1];
-                            kf_[(std::size_t)m] = kf_[(std::size_t)m - 1];
-                        }
-                        kd_[(std::size_t)k] = d;
-                        ki_[(std::size_t)k] = i;
-                        kf_[(std::size_t)k] = 1;
-                        break;
-                    }
-                }
-            }
-            for (int k = 0; k < k_max; ++k) {
-                if (!kf_[(std::size_t)k]) ++c.inf_hazard;
-                out.push_back(ki_[(std::size_t)k]);
-            }
+            insertion_reset();
+            for (int i = 0; i < n; ++i) insertion_offer(unit_.d2(i, c.distance), i);
+            insertion_emit(out, c);
+        }
+    }
+
+    // The insertion-sort variant's list of K (dist, idx) pairs, shared by both paths:
+    // initialised to (INF, 0); a point goes before the first entry it is strictly nearer
+    // than (a point not below the last entry is inserted nowhere), shifting the rest down;
+    // an entry never filled is an INF hazard.
+    void insertion_reset() {
+        std::fill(kd_.begin(), kd_.end(), inf_);
+        std::fill(ki_.begin(), ki_.end(), 0);
+        std::fill(kf_.begin(), kf_.end(), 0);
+    }
+    void insertion_offer(D d, int i) {
+        const int k_max = cfg_.K;
+        if (!(d < kd_[(std::size_t)k_max - 1])) return;
+        int k = 0;
+        while (!(d < kd_[(std::size_t)k])) ++k;
+        for (int m = k_max - 1; m > k; --m) {
+            kd_[(std::size_t)m] = kd_[(std::size_t)m - 1];
+            ki_[(std::size_t)m] = ki_[(std::size_t)m - 1];
+            kf_[(std::size_t)m] = kf_[(std::size_t)m - 1];
+        }
+        kd_[(std::size_t)k] = d;
+        ki_[(std::size_t)k] = i;
+        kf_[(std::size_t)k] = 1;
+    }
+    void insertion_emit(std::vector<std::int64_t>& out, KnnCounters& c) const {
+        for (int k = 0; k < cfg_.K; ++k) {
+            if (!kf_[(std::size_t)k]) ++c.inf_hazard;
+            out.push_back(ki_[(std::size_t)k]);
         }
     }
 
@@ -155,32 +164,9 @@ struct EngineT final : KnnEngine::Impl {
                 out.push_back(idx[k]);
             }
         } else {
-            for (int k = 0; k < k_max; ++k) {
-                kd_[(std::size_t)k] = inf_;
-                ki_[(std::size_t)k] = 0;
-                kf_[(std::size_t)k] = 0;
-            }
-            for (int i = 0; i < n; ++i) {
-                const D d = dist[i];
-                if (!(d < kd_[(std::size_t)k_max - 1])) continue;  // below no slot: inserted nowhere
-                for (int k = 0; k < k_max; ++k) {
-                    if (d < kd_[(std::size_t)k]) {
-                        for (int m = k_max - 1; m > k; --m) {
-                            kd_[(std::size_t)m] = kd_[(std::size_t)m - 1];
-                            ki_[(std::size_t)m] = ki_[(std::size_t)m - 1];
-                            kf_[(std::size_t)m] = kf_[(std::size_t)m - 1];
-                        }
-                        kd_[(std::size_t)k] = d;
-                        ki_[(std::size_t)k] = i;
-                        kf_[(std::size_t)k] = 1;
-                        break;
-                    }
-                }
-            }
-            for (int k = 0; k < k_max; ++k) {
-                if (!kf_[(std::size_t)k]) ++c.inf_hazard;
-                out.push_back(ki_[(std::size_t)k]);
-            }
+            insertion_reset();
+            for (int i = 0; i < n; ++i) insertion_offer(dist[i], i);
+            insertion_emit(out, c);
         }
     }
 

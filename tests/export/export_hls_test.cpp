@@ -44,11 +44,6 @@ std::vector<unsigned long long> array_entries(const std::string& header, const s
     return v;
 }
 
-std::string upper(std::string s) {
-    for (char& c : s) c = (char)std::toupper((unsigned char)c);
-    return s;
-}
-
 }  // namespace
 
 TEST_CASE("export-hls round trip: memories, headers and config.h of the bundled weights", "[export][app]") {
@@ -81,7 +76,7 @@ TEST_CASE("export-hls round trip: memories, headers and config.h of the bundled 
     const std::string all = testsupport::slurp(out + "/weights.h");
     for (const auto& [name, ref] : w.layers) {
         INFO(name);
-        const std::string id = hls4pc::hls::c_identifier(name), m = upper(id);
+        const std::string id = hls4pc::hls::c_identifier(name), m = hls4pc::hls::macro_prefix(name);
         CHECK_THAT(all, Contains("#include \"" + id + "_params.h\""));
         const std::string header = testsupport::slurp(out + "/" + id + "_params.h");
         const long long pe = d.at(m + "_PE"), simd = d.at(m + "_SIMD"), wmem = d.at(m + "_WMEM"),

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "golden/mvau_golden.hpp"
+#include "kernels/mvau_fixtures.hpp"
 #include "kernels/arith_random.hpp"
 #include "kernels/mvau.hpp"
 #include "kernels/mvau_engine.hpp"
@@ -18,34 +19,11 @@
 using namespace hls4pc;
 using namespace hls4pc::kernels;
 using arith_test::uniform;
+using mvau_fixtures::replicate;
+using mvau_fixtures::spec_of;
 using Path = MvauEngine::Path;
 
 namespace {
-
-golden::MvauSpec spec_of(const MvauConfig& c) {
-    golden::MvauSpec s;
-    s.fc = c.variant == MvauVariant::Fc;
-    s.cin = c.in_channels;
-    s.cout = c.out_channels;
-    s.pe = c.pe;
-    s.simd = c.simd;
-    s.input = golden::fmt_of(c.input);
-    s.weight = golden::fmt_of(c.weight);
-    s.bias = golden::fmt_of(c.bias);
-    s.mul = golden::fmt_of(c.mul);
-    s.acc = golden::fmt_of(c.acc);
-    s.output = golden::fmt_of(c.output);
-    return s;
-}
-
-// The replicated stream the golden MAC reads (pixel, fold, channel), built here.
-Frame replicate(const Frame& in, int cin, int nf) {
-    Frame r;
-    for (std::size_t p = 0; p < in.size() / (std::size_t)cin; ++p)
-        for (int f = 0; f < nf; ++f)
-            for (int c = 0; c < cin; ++c) r.push_back(in[p * (std::size_t)cin + (std::size_t)c]);
-    return r;
-}
 
 bool same(const MvauCounters& a, const golden::MvauResult& g) {
     return a.mul == g.mul && a.acc == g.acc && a.bias == g.bias && a.output == g.output;

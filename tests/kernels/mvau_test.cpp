@@ -6,39 +6,17 @@
 #include <random>
 
 #include "golden/mvau_golden.hpp"
+#include "kernels/mvau_fixtures.hpp"
 #include "kernels/arith_random.hpp"
 #include "kernels/mvau.hpp"
 
 using namespace hls4pc;
 using namespace hls4pc::kernels;
 using arith_test::uniform;
+using mvau_fixtures::replicate;
+using mvau_fixtures::spec_of;
 
 namespace {
-
-golden::MvauSpec spec_of(const MvauConfig& c) {
-    golden::MvauSpec s;
-    s.fc = c.variant == MvauVariant::Fc;
-    s.cin = c.in_channels;
-    s.cout = c.out_channels;
-    s.pe = c.pe;
-    s.simd = c.simd;
-    s.input = golden::fmt_of(c.input);
-    s.weight = golden::fmt_of(c.weight);
-    s.bias = golden::fmt_of(c.bias);
-    s.mul = golden::fmt_of(c.mul);
-    s.acc = golden::fmt_of(c.acc);
-    s.output = golden::fmt_of(c.output);
-    return s;
-}
-
-// The replicated stream, built here independently of mvau_conv_buffer.
-Frame replicate(const Frame& in, int cin, int nf) {
-    Frame r;
-    for (std::size_t p = 0; p < in.size() / cin; ++p)
-        for (int f = 0; f < nf; ++f)
-            for (int c = 0; c < cin; ++c) r.push_back(in[p * cin + c]);
-    return r;
-}
 
 MvauConfig random_config(std::mt19937_64& rng) {
     MvauConfig c;

@@ -1,0 +1,35 @@
+// What the MVAU tests hand the golden model: a config's MvauSpec, and the replicated input
+// stream the golden MAC reads (pixel, fold, channel) — built here, independently of
+// mvau_conv_buffer.
+#pragma once
+
+#include "golden/mvau_golden.hpp"
+#include "kernels/mvau.hpp"
+
+namespace mvau_fixtures {
+
+inline golden::MvauSpec spec_of(const hls4pc::kernels::MvauConfig& c) {
+    golden::MvauSpec s;
+    s.fc = c.variant == hls4pc::kernels::MvauVariant::Fc;
+    s.cin = c.in_channels;
+    s.cout = c.out_channels;
+    s.pe = c.pe;
+    s.simd = c.simd;
+    s.input = golden::fmt_of(c.input);
+    s.weight = golden::fmt_of(c.weight);
+    s.bias = golden::fmt_of(c.bias);
+    s.mul = golden::fmt_of(c.mul);
+    s.acc = golden::fmt_of(c.acc);
+    s.output = golden::fmt_of(c.output);
+    return s;
+}
+
+inline hls4pc::kernels::Frame replicate(const hls4pc::kernels::Frame& in, int cin, int nf) {
+    hls4pc::kernels::Frame r;
+    for (std::size_t p = 0; p < in.size() / (std::size_t)cin; ++p)
+        for (int f = 0; f < nf; ++f)
+            for (int c = 0; c < cin; ++c) r.push_back(in[p * (std::size_t)cin + (std::size_t)c]);
+    return r;
+}
+
+}  // namespace mvau_fixtures
