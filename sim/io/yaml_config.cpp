@@ -25,7 +25,15 @@ namespace {
 // counts visits and gives up at kMaxConfigNodes.
 constexpr std::size_t kMaxConfigNodes = 1000000;
 
-void check_tree(const YAML::Node& n, const std::string& name, const std::string& path, std::size_t& visits) {
+// Nesting deeper than any configuration (a recursive alias such as `a: &x {<<: *x}` makes
+// the node graph a cycle): refused before the recursion exhausts the stack.
+constexpr int kMaxConfigDepth = 256;
+
+void check_tree(const YAML::Node& n, const std::string& name, const std::string& path, std::size_t& visits,
+                int depth = 0) {
+    if (depth > kMaxConfigDepth)
+        throw InputError(name + ": field '" + path.substr(0, 200) + "...': nested deeper than " +
+                         std::to_string(kMaxConfigDepth) + " levels (a recursive alias?), expected a configuration file");
     if (++visits > kMaxConfigNodes)
         throw InputError(name + ": more than " + std::to_string(kMaxConfigNodes) +
                          " values (through aliases?), expected a configuration file");
@@ -43,10 +51,10 @@ void check_tree(const YAML::Node& n, const std::string& name, const std::string&
             if (!seen.insert(key).second)
                 throw InputError(where(join_path(path, key)) + ": given twice (line " +
                                  std::to_string(kv.first.Mark().line + 1) + "), expected each field once");
-            check_tree(kv.second, name, join_path(path, key), visits);
+            check_tree(kv.second, name, join_path(path, key), visits, depth + 1);
         }
     } else if (n.IsSequence()) {
-        for (std::size_t i = 0; i < n.size(); ++i) check_tree(n[i], name, path + "[" + std::to_string(i) + "]", visits);
+        for (std::size_t i = 0; i < n.size(); ++i) check_tree(n[i], name, path + "[" + std::to_string(i) + "]", visits, depth + 1);
     }
 }
 
