@@ -51,6 +51,9 @@ target_link_libraries(hls4pc PUBLIC PkgConfig::SYSTEMC Eigen3::Eigen spdlog::spd
 file(GLOB_RECURSE HLS4PC_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/app/*.cpp)
 add_executable(hls4pc-sim ${HLS4PC_APP_SOURCES})
 target_link_libraries(hls4pc-sim PRIVATE hls4pc)
+# docs/stages/<kind>.md's generated sections, from the descriptors (a test fails when they drift).
+add_custom_target(docs-stages COMMAND hls4pc-sim info --write-docs ${CMAKE_SOURCE_DIR}/docs/stages
+                  DEPENDS hls4pc-sim COMMENT "docs/stages: the generated sections from sim/stages/")
 
 if(HLS4PC_BUILD_BENCH)
   add_subdirectory(bench)

@@ -22,6 +22,7 @@ void add_sweep_merge_command(CLI::App& parent, CommandRun& run);
 void add_fold_command(CLI::App& parent, CommandRun& run);
 void add_calibrate_command(CLI::App& parent, CommandRun& run);
 void add_export_hls_command(CLI::App& parent, CommandRun& run);
+void add_info_command(CLI::App& parent, CommandRun& run);
 
 inline constexpr CommandAdder kCommands[] = {
     &add_run_command,
@@ -29,6 +30,7 @@ inline constexpr CommandAdder kCommands[] = {
     &add_crosscheck_command,
     &add_export_hls_command,
     &add_stage_command,
+    &add_info_command,
     &add_make_dataset_command,
     &add_sweep_command,
     &add_sweep_merge_command,

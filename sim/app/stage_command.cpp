@@ -1,62 +1,113 @@
-// `hls4pc-sim stage KIND`: one bit-exact kernel on dumped streams (docs/stage-command.md).
+// `hls4pc-sim stage KIND [--variant V]`: one bit-exact kernel on dumped streams
+// (docs/stage-command.md). The kinds and their variants are the descriptors'
+// (graph/stage_kind.hpp); the names `stage` took before variants existed are aliases.
 #include <iostream>
 #include <spdlog/spdlog.h>
 
 #include "app/command.hpp"
-#include "app/stage/stage_kind.hpp"
 #include "fixed/hex_dump.hpp"
+#include "graph/stage_kind.hpp"
+#include "stages/stage_command.hpp"
 #include "util/error.hpp"
 
 namespace hls4pc::app {
 
 namespace {
 
-const std::vector<stage::StageKind>& all_kinds() {
-    static const std::vector<stage::StageKind> kinds = [] {
-        std::vector<stage::StageKind> k;
-        stage::add_arith_stage_kinds(k);
-        stage::add_sampling_stage_kinds(k);
-        return k;
-    }();
-    return kinds;
-}
-
 struct StageOptions {
     std::string kind;
-    stage::StagePaths paths;
+    std::string variant;
+    stages::StagePaths paths;
     std::string params;
     bool list = false;
 };
+
+struct ChosenVariant {
+    const graph::StageKindDescriptor* kind = nullptr;
+    const stages::StageCommandVariant* variant = nullptr;
+};
+
+// KIND [--variant V], or an old name ("mvau-fc" = mvau --variant fc).
+ChosenVariant choose(const StageOptions& o) {
+    ChosenVariant c;
+    c.kind = graph::find_stage_kind(o.kind);
+    if (c.kind) {
+        const auto& variants = *c.kind->stage_command;
+        if (o.variant.empty()) {
+            c.variant = &variants.front();
+            return c;
+        }
+        std::string names;
+        for (const auto& v : variants) {
+            names += (names.empty() ? "" : ", ") + v.variant;
+            if (v.variant == o.variant) c.variant = &v;
+        }
+        if (!c.variant) throw_bad_value("stage " + o.kind + " --variant", o.variant, "one of " + names);
+        return c;
+    }
+    for (const auto* k : graph::all_stage_kinds())
+        for (const auto& v : *k->stage_command)
+            for (const auto& old : v.old_names)
+                if (old == o.kind) {
+                    if (!o.variant.empty())
+                        throw InputError("stage " + o.kind + ": --variant goes with a kind (" + k->name +
+                                         "), not with the old name '" + old + "' (= " + k->name + " --variant " +
+                                         v.variant + ")");
+                    return {k, &v};
+                }
+    throw_bad_value("stage KIND", o.kind, "one of " + graph::stage_kind_names() + " (see 'hls4pc-sim stage --list')");
+}
+
+// A key named in a descriptor's parameter list: "IFMChannels", or a group
+// "Input{Precision,IntPrecision}" standing for each of its spellings.
+bool documented(const std::vector<graph::ParamDoc>& params, const std::string& key) {
+    for (const auto& p : params) {
+        if (p.name == key) return true;
+        const auto brace = p.name.find('{');
+        if (brace == std::string::npos || key.rfind(p.name.substr(0, brace), 0) != 0) continue;
+        std::string rest = p.name.substr(brace + 1, p.name.size() - brace - 2) + ",";
+        for (std::size_t at = 0, comma; (comma = rest.find(',', at)) != std::string::npos; at = comma + 1)
+            if (p.name.substr(0, brace) + rest.substr(at, comma - at) == key) return true;
+    }
+    return false;
+}
 
 void require_path(const std::string& value, const char* flag, const std::string& kind) {
     if (value.empty()) throw InputError(std::string("stage ") + kind + ": " + flag + " is required for this kind");
 }
 
+void list_kinds() {
+    for (const auto* k : graph::all_stage_kinds())
+        for (const auto& v : *k->stage_command) {
+            std::string old;
+            for (const auto& n : v.old_names) old += (old.empty() ? " (was: " : ", ") + n;
+            if (!old.empty()) old += ")";
+            std::cout << k->name << " --variant " << v.variant << (&v == &k->stage_command->front() ? " (default)" : "")
+                      << "\t" << v.summary << old << "\n";
+        }
+}
+
 int run_stage(const StageOptions& o) {
     if (o.list) {
-        for (const auto& k : all_kinds()) std::cout << k.name << "\t" << k.summary << "\n";
+        list_kinds();
         return 0;
     }
-    const stage::StageKind* kind = nullptr;
-    std::string names;
-    for (const auto& k : all_kinds()) {
-        names += (names.empty() ? "" : ", ") + k.name;
-        if (k.name == o.kind) kind = &k;
+    const ChosenVariant chosen = choose(o);
+    const stages::StageCommandVariant& v = *chosen.variant;
+    const std::string name = o.kind;
+    require_path(o.params, "--params", name);
+    if (v.needs_in) require_path(o.paths.in, "--in", name);
+    require_path(o.paths.out, "--out", name);
+    if (v.needs_in2) require_path(o.paths.in2, "--in2", name);
+    if (v.needs_weights) {
+        require_path(o.paths.weights, "--weights", name);
+        require_path(o.paths.bias, "--bias", name);
     }
-    if (!kind) throw_bad_value("stage KIND", o.kind, "one of " + names);
-    require_path(o.params, "--params", o.kind);
-    if (kind->needs_in) require_path(o.paths.in, "--in", o.kind);
-    require_path(o.paths.out, "--out", o.kind);
-    if (kind->needs_in2) require_path(o.paths.in2, "--in2", o.kind);
-    if (kind->needs_weights) {
-        require_path(o.paths.weights, "--weights", o.kind);
-        require_path(o.paths.bias, "--bias", o.kind);
-    }
-    if (kind->has_out2) require_path(o.paths.out2, "--out2", o.kind);
-    stage::StageParams params = stage::StageParams::load(o.params);
-    stage::StageOutputs result;
+    if (v.has_out2) require_path(o.paths.out2, "--out2", name);
+    stages::StageParams params = stages::StageParams::load(o.params);
+    stages::StageOutputs result;
     try {
-        result = kind->run(params, o.paths);
+        result = v.run(params, o.paths);
     } catch (const InputError& e) {
         // The kernels' own checks (validate()) name the parameter and value but not the file
         // they came from: name the kind and the parameter file where a message names no file.
@@ -65,16 +116,22 @@ int run_stage(const StageOptions& o) {
         for (const std::string* p : {&o.params, &o.paths.in, &o.paths.in2, &o.paths.weights, &o.paths.bias})
             if (!p->empty() && msg.find(*p) != std::string::npos) names_a_file = true;
         if (names_a_file) throw;
-        throw InputError("stage " + o.kind + " (" + o.params + "): " + msg);
+        throw InputError("stage " + name + " (" + o.params + "): " + msg);
     }
+    // The descriptor documents every key (`info`, docs/stages): a key read but not listed
+    // there is a descriptor out of date, found by the first run that reads it.
+    for (const auto& key : params.keys_read())
+        if (!documented(chosen.kind->params, key))
+            throw std::logic_error("stage kind '" + chosen.kind->name + "' reads parameter '" + key +
+                                   "', which its descriptor does not document");
     fx::write_hex_dump(o.paths.out, result.out);
-    if (kind->has_out2) fx::write_hex_dump(o.paths.out2, result.out2);
-    std::cout << o.kind << ": " << result.frames << " frame(s), " << result.out.size() << " words -> " << o.paths.out;
-    if (kind->has_out2) std::cout << ", " << result.out2.size() << " words -> " << o.paths.out2;
+    if (v.has_out2) fx::write_hex_dump(o.paths.out2, result.out2);
+    std::cout << name << ": " << result.frames << " frame(s), " << result.out.size() << " words -> " << o.paths.out;
+    if (v.has_out2) std::cout << ", " << result.out2.size() << " words -> " << o.paths.out2;
     std::cout << "\n";
     for (const auto& c : result.overflows) {
         std::cout << "  overflows in " << c.conversion << ": " << c.count << "\n";
-        if (c.count) spdlog::warn("{}: {} value(s) overflowed in the {} conversion", o.kind, c.count, c.conversion);
+        if (c.count) spdlog::warn("{}: {} value(s) overflowed in the {} conversion", name, c.count, c.conversion);
     }
     return 0;
 }
@@ -84,15 +141,16 @@ int run_stage(const StageOptions& o) {
 void add_stage_command(CLI::App& parent, CommandRun& run) {
     auto o = std::make_shared<StageOptions>();
     CLI::App* cmd = parent.add_subcommand("stage", "run one bit-exact stage kernel on dumped streams");
-    cmd->add_option("kind", o->kind, "stage kind (see --list)");
-    cmd->add_flag("--list", o->list, "list the stage kinds");
+    cmd->add_option("kind", o->kind, "stage kind (see --list; 'hls4pc-sim info KIND' for its parameters)");
+    cmd->add_option("--variant", o->variant, "the kind's variant (see --list; default: the kind's first)");
+    cmd->add_flag("--list", o->list, "list the stage kinds and their variants");
     cmd->add_option("--params", o->params, "JSON object of the library's template parameters");
     cmd->add_option("--in", o->paths.in, "input stream dump");
     cmd->add_option("--in2", o->paths.in2, "second input stream (add: operand b; grouper: features)");
     cmd->add_option("--weights", o->paths.weights, "weight memory, one value a line, [PE][SIMD][tile] order");
     cmd->add_option("--bias", o->paths.bias, "bias memory, one value a line, [PE][NF] order");
     cmd->add_option("--out", o->paths.out, "output stream dump");
-    cmd->add_option("--out2", o->paths.out2, "second output stream (grouper: new xyz)");
+    cmd->add_option("--out2", o->paths.out2, "second output stream (grouper: new xyz; split: the copy)");
     cmd->callback([&run, o] {
         run = [o] {
             if (!o->list && o->kind.empty()) throw InputError("stage: KIND is required (see 'hls4pc-sim stage --list')");

@@ -48,6 +48,7 @@ public:
     }
 };
 
+// The kernel of the stage's kind (its descriptor's, sim/stages/<kind>.cpp).
 std::unique_ptr<StageKernel> make_stage_kernel(const graph::StageNode& stage);
 
 }  // namespace hls4pc::functional

@@ -415,10 +415,6 @@ Graph Builder::build() {
 
 }  // namespace
 
-const char* kind_name(const StageConfig& c) {
-    static const char* names[] = {"split", "mvau", "relu", "maxpool", "add", "dwc", "grouper", "label_select"};
-    return names[c.index()];
-}
 
 double Graph::macs_per_frame() const {
     double m = 0;

@@ -32,11 +32,12 @@ struct SplitConfig {
     fx::Format format;
 };
 
-// Kinds, by the name used across the tree (kernels/, timing/, docs/stages/).
+// The stage kinds: each alternative has its descriptor (graph/stage_kind.hpp,
+// sim/stages/<kind>.cpp), which names it; a new kind is a new alternative here.
 using StageConfig = std::variant<SplitConfig, kernels::MvauConfig, kernels::ReluConfig, kernels::MaxPoolConfig,
                                  kernels::AddConfig, kernels::DwcConfig, kernels::GrouperConfig,
                                  kernels::LabelSelectConfig>;
-const char* kind_name(const StageConfig& c);  // "split", "mvau", "relu", "maxpool", "add", "dwc", "grouper", "label_select"
+const char* kind_name(const StageConfig& c);  // its descriptor's name (sim/stages/registry.cpp)
 
 constexpr int kNoChannel = -1;
 

@@ -200,12 +200,7 @@ json run_report_json(const RunSummary& s) {
         }
         if (s.sim) {
             const auto& ss = s.sim->stages[i];
-            st["busy_cycles"] = ss.busy;
-            st["stall_in_cycles"] = ss.stall_in;
-            st["stall_out_cycles"] = ss.stall_out;
-            st["idle_cycles"] = ss.idle;
-            st["words_in"] = ss.words_in;
-            st["words_out"] = ss.words_out;
+            for (const auto& stat : systemc::stage_statistics()) st[stat.key] = ss.*stat.member;
         }
         j["stages"].push_back(st);
     }
@@ -216,9 +211,8 @@ json run_report_json(const RunSummary& s) {
             json fj = {{"name", f.name},
                        {"width_bits", f.width_bits},
                        {"words_per_token", f.words_per_token},
-                       {"depth", f.depth},
-                       {"depth_auto", f.depth_auto},
-                       {"max_occupancy", f.max_occupancy}};
+                       {"depth_auto", f.depth_auto}};
+            for (const auto& stat : systemc::fifo_statistics()) fj[stat.key] = f.*stat.member;
             fj["min_depth"] = f.min_depth >= 0 ? json(f.min_depth) : json(nullptr);
             j["fifos"].push_back(fj);
         }

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "graph/stage_kind.hpp"
 #include "io/yaml_config.hpp"
 #include "resources/calibrate_xml.hpp"
 #include "resources/resource_model_of.hpp"
@@ -31,59 +32,35 @@ std::string coefficient_text(double v) {
 
 namespace {
 
-// ---- coefficients by name ------------------------------------------------------------------
+// ---- coefficients by name (each kind's schema, resources/<kind>.cpp) --------------------------
 
 struct Coefficient {
     std::string path;  // "section.key"
     std::function<double&(ResourceModel&)> ref;
 };
 
-#define COEF(section, key, member) Coefficient{#section "." #key, [](ResourceModel& m) -> double& { return m.member; }}
+FitTarget target_of(const std::string& resource) { return resource == "lut" ? FitTarget::Lut : FitTarget::Ff; }
 
-const std::vector<Coefficient>& coefficients_for(const std::string& kind, const std::string& resource) {
-    static const std::map<std::pair<std::string, std::string>, std::vector<Coefficient>> table = {
-        {{"mvau", "lut"}, {COEF(mvau, base_lut, mvau.base_lut), COEF(mvau, lut_scale, mvau.lut_scale)}},
-        {{"mvau", "ff"},
-         {COEF(mvau, base_ff, mvau.base_ff), COEF(mvau, input_ff_per_bit, mvau.input_ff_per_bit),
-          COEF(mvau, weight_ff_per_bit, mvau.weight_ff_per_bit), COEF(mvau, product_ff_stages, mvau.product_ff_stages),
-          COEF(mvau, dsp_product_ff_stages, mvau.dsp_product_ff_stages), COEF(mvau, acc_ff_per_bit, mvau.acc_ff_per_bit),
-          COEF(mvau, output_ff_per_bit, mvau.output_ff_per_bit)}},
-        {{"relu", "lut"}, {COEF(relu, base_lut, relu.base_lut), COEF(relu, lut_per_bit, relu.lut_per_bit)}},
-        {{"relu", "ff"}, {COEF(relu, base_ff, relu.base_ff), COEF(relu, ff_per_bit, relu.ff_per_bit)}},
-        {{"maxpool", "lut"}, {COEF(maxpool, base_lut, maxpool.base_lut), COEF(maxpool, lut_per_bit, maxpool.lut_per_bit)}},
-        {{"maxpool", "ff"}, {COEF(maxpool, base_ff, maxpool.base_ff), COEF(maxpool, ff_per_bit, maxpool.ff_per_bit)}},
-        {{"add", "lut"},
-         {COEF(add, base_lut, add.base_lut), COEF(add, adder_lut_per_bit, add.adder_lut_per_bit),
-          COEF(add, lut_per_bit, add.lut_per_bit)}},
-        {{"add", "ff"}, {COEF(add, base_ff, add.base_ff), COEF(add, ff_per_bit, add.ff_per_bit)}},
-        {{"split", "lut"}, {COEF(split, base_lut, split.base_lut)}},
-        {{"split", "ff"}, {COEF(split, base_ff, split.base_ff), COEF(split, ff_per_bit, split.ff_per_bit)}},
-        {{"dwc", "lut"}, {COEF(dwc, base_lut, dwc.base_lut), COEF(dwc, mux_lut_per_bit, dwc.mux_lut_per_bit)}},
-        {{"dwc", "ff"}, {COEF(dwc, base_ff, dwc.base_ff), COEF(dwc, ff_per_bit, dwc.ff_per_bit)}},
-        {{"label_select", "lut"},
-         {COEF(label_select, base_lut, label_select.base_lut),
-          COEF(label_select, compare_lut_per_bit, label_select.compare_lut_per_bit),
-          COEF(label_select, mux_lut_per_bit, label_select.mux_lut_per_bit)}},
-        {{"label_select", "ff"},
-         {COEF(label_select, base_ff, label_select.base_ff), COEF(label_select, ff_per_bit, label_select.ff_per_bit)}},
-        {{"grouper", "lut"},
-         {COEF(grouper, base_lut, grouper.base_lut), COEF(grouper, sub_lut_per_bit, grouper.sub_lut_per_bit),
-          COEF(grouper, adder_lut_per_bit, grouper.adder_lut_per_bit),
-          COEF(grouper, select_lut_per_bit, grouper.select_lut_per_bit)}},
-        {{"grouper", "ff"},
-         {COEF(grouper, base_ff, grouper.base_ff), COEF(grouper, pe_ff_stages, grouper.pe_ff_stages),
-          COEF(grouper, select_ff_per_bit, grouper.select_ff_per_bit),
-          COEF(grouper, output_ff_per_bit, grouper.output_ff_per_bit)}},
-    };
-    static const std::vector<Coefficient> none;
-    auto it = table.find({kind, resource});
-    return it == table.end() ? none : it->second;
+// The coefficients a kind's `resource` fit moves, in the schema's order (the priority
+// order of the separability test).
+std::vector<Coefficient> coefficients_for(const std::string& kind, const std::string& resource) {
+    const CoefficientSection section = graph::stage_kind(kind).resources->coefficients();
+    std::vector<Coefficient> out;
+    for (const auto& f : section.fields) {
+        if (f.fit != target_of(resource)) continue;
+        auto number = f.number;
+        auto data = section.data;
+        const std::string name = section.name;
+        out.push_back({name + "." + f.key, [number, data, name](ResourceModel& m) -> double& {
+                           return number(data(m.stages.at(name)));
+                       }});
+    }
+    return out;
 }
 
-#undef COEF
-
-const std::vector<std::string>& kinds() {
-    static const std::vector<std::string> k{"mvau", "relu", "maxpool", "add", "split", "dwc", "label_select", "grouper"};
+std::vector<std::string> kinds() {
+    std::vector<std::string> k;
+    for (const auto* d : graph::all_stage_kinds()) k.push_back(d->name);
     return k;
 }
 
@@ -96,70 +73,18 @@ std::string lower(std::string s) {
     return s;
 }
 
-// The kind a module name starts with (the library's function names count too); "" if none.
+// The kind a module name starts with (its name or an alias: the library's function names);
+// "" if none.
 std::string kind_from_name(const std::string& name) {
     const std::string n = lower(name);
-    const std::pair<const char*, const char*> prefixes[] = {
-        {"mvau", "mvau"},           {"conv1d", "mvau"},         {"fcmac", "mvau"},
-        {"matrixvector", "mvau"},   {"relu", "relu"},           {"maxpool", "maxpool"},
-        {"addstreams", "add"},      {"add", "add"},             {"duplicatestreams", "split"},
-        {"split", "split"},         {"dwc", "dwc"},             {"streamingdatawidthconverter", "dwc"},
-        {"labelselect", "label_select"}, {"label_select", "label_select"}, {"grouper", "grouper"},
-    };
-    for (const auto& [p, k] : prefixes)
-        if (n.rfind(p, 0) == 0) return k;
+    for (const auto* d : graph::all_stage_kinds()) {
+        std::vector<std::string> prefixes = d->aliases;
+        prefixes.push_back(d->name);
+        for (const auto& p : prefixes)
+            if (n.rfind(p, 0) == 0) return d->name;
+    }
     return "";
 }
-
-struct Params {
-    std::string where;  // the sidecar file or "module name 'x'"
-    std::map<std::string, double> num;
-    std::map<std::string, std::string> text;
-    std::set<std::string> used;
-    double get(const std::string& k, double fallback) {
-        used.insert(k);
-        auto it = num.find(k);
-        return it == num.end() ? fallback : it->second;
-    }
-    int req_int(const std::string& k, int lo = 1) {
-        used.insert(k);
-        auto it = num.find(k);
-        if (it == num.end()) throw InputError(where + ": parameter '" + k + "' missing (required)");
-        if (it->second != std::floor(it->second) || it->second < lo || it->second > 1e7)
-            throw InputError(where + ": parameter '" + k + "': got '" + coefficient_text(it->second) +
-                             "', expected an integer >= " + std::to_string(lo));
-        return (int)it->second;
-    }
-    int opt_int(const std::string& k, int fallback, int lo = 1) {
-        if (!num.count(k)) {
-            used.insert(k);
-            return fallback;
-        }
-        return req_int(k, lo);
-    }
-    std::string choice(const std::string& k, const std::string& fallback, const std::vector<std::string>& options) {
-        used.insert(k);
-        auto it = text.find(k);
-        if (it == text.end()) return fallback;
-        for (const auto& o : options)
-            if (o == it->second) return o;
-        std::string list;
-        for (const auto& o : options) list += (list.empty() ? "" : ", ") + o;
-        throw InputError(where + ": parameter '" + k + "': got '" + it->second + "', expected one of " + list);
-    }
-    void reject_unused() const {
-        for (const auto& [k, v] : num)
-            if (!used.count(k)) throw InputError(where + ": unknown parameter '" + k + "' for this kind");
-        for (const auto& [k, v] : text)
-            if (!used.count(k)) throw InputError(where + ": unknown parameter '" + k + "' for this kind");
-    }
-    std::string summary() const {
-        std::string s;
-        for (const auto& [k, v] : num) s += (s.empty() ? "" : ", ") + k + " " + coefficient_text(v);
-        for (const auto& [k, v] : text) s += (s.empty() ? "" : ", ") + k + " " + v;
-        return s;
-    }
-};
 
 // Short keys of the naming convention (`mvau_pe4_simd8_cin64_cout64`).
 std::string canonical_key(const std::string& k) {
@@ -174,101 +99,12 @@ std::string canonical_key(const std::string& k) {
     return it == alias.end() ? k : it->second;
 }
 
-fx::Format fmt(int bits) { return fx::Format::make(bits, std::max(1, std::min(bits, 3)), true); }
-
-graph::StageNode make_node(const std::string& kind, Params& p) {
-    graph::StageNode n;
-    n.name = p.where;
-    if (kind == "mvau") {
-        const int cin = p.req_int("in_channels"), cout = p.req_int("out_channels");
-        const int pe = p.req_int("pe"), simd = p.req_int("simd");
-        const std::string variant = p.choice("variant", "conv", {"conv", "fc"});
-        auto c = variant == "fc" ? kernels::MvauConfig::fc(cin, cout, pe, simd) : kernels::MvauConfig::conv(cin, cout, pe, simd);
-        const int wi = p.opt_int("input_bits", 8), ww = p.opt_int("weight_bits", 8);
-        c.input = fmt(wi);
-        c.weight = fmt(ww);
-        c.bias = fmt(p.opt_int("bias_bits", 8));
-        c.mul = fmt(p.opt_int("mul_bits", wi + ww));
-        c.acc = fmt(p.opt_int("acc_bits", 32));
-        c.output = fmt(p.opt_int("output_bits", 8));
-        c.validate(p.where);
-        n.config = c;
-        n.res_type = p.choice("res_type", "lut", {"lut", "dsp"});
-        n.ram_style = p.choice("ram_style", "auto", {"auto", "block", "distributed"});
-    } else if (kind == "relu") {
-        kernels::ReluConfig c;
-        c.channels = p.req_int("channels");
-        c.simd = p.req_int("simd");
-        c.input = c.output = fmt(p.opt_int("bits", 8));
-        c.validate(p.where);
-        n.config = c;
-    } else if (kind == "maxpool") {
-        kernels::MaxPoolConfig c;
-        c.channels = p.req_int("channels");
-        c.simd = p.req_int("simd");
-        c.window = p.opt_int("window", 2);
-        c.input = c.output = fmt(p.opt_int("bits", 8));
-        c.validate(p.where);
-        n.config = c;
-    } else if (kind == "add") {
-        kernels::AddConfig c;
-        c.channels = p.req_int("channels");
-        c.simd = p.req_int("simd");
-        const int b = p.opt_int("bits", 8);
-        c.input_a = fmt(p.opt_int("input_a_bits", b));
-        c.input_b = fmt(p.opt_int("input_b_bits", b));
-        c.output = fmt(p.opt_int("output_bits", b));
-        c.validate(p.where);
-        n.config = c;
-    } else if (kind == "split") {
-        graph::SplitConfig c;
-        c.channels = p.req_int("channels");
-        c.lanes = p.req_int("lanes");
-        c.format = fmt(p.opt_int("bits", 8));
-        if (c.channels % c.lanes) throw InputError(p.where + ": lanes must divide channels");
-        n.config = c;
-    } else if (kind == "dwc") {
-        kernels::DwcConfig c;
-        c.channels = p.req_int("channels");
-        c.in_lanes = p.req_int("in_lanes");
-        c.out_lanes = p.req_int("out_lanes");
-        c.format = fmt(p.opt_int("bits", 8));
-        c.validate(p.where);
-        n.config = c;
-    } else if (kind == "label_select") {
-        kernels::LabelSelectConfig c;
-        c.num_classes = p.req_int("classes");
-        c.pe = p.req_int("pe");
-        c.num_top = p.opt_int("top", 1);
-        c.input = fmt(p.opt_int("bits", 8));
-        c.label_bits = p.opt_int("label_bits", 8);
-        c.validate(p.where);
-        n.config = c;
-    } else if (kind == "grouper") {
-        kernels::GrouperConfig c;
-        c.N = p.req_int("points");
-        c.G = p.req_int("groups");
-        c.S = p.req_int("neighbours");
-        c.PEs = p.req_int("pes");
-        c.D = p.req_int("channels");
-        c.WL = p.opt_int("point_bits", 8);
-        c.IWL = std::min(c.WL, 2);
-        c.feature = fmt(p.opt_int("feature_bits", 8));
-        const int wd = p.opt_int("distance_bits", 32);
-        c.distance.format = fx::Format::make(wd, std::max(1, wd - 10), true);
-        c.sampling = p.choice("sampling", "urs", {"urs", "fps"}) == "fps" ? kernels::Sampling::FPS : kernels::Sampling::URS;
-        c.G = std::min(c.G, c.N);
-        try {
-            c.validate();
-        } catch (const InputError& e) {
-            throw InputError(p.where + ": " + e.what());
-        }
-        n.config = c;
-    } else {
-        throw std::logic_error("calibrate: kind " + kind);
-    }
-    p.reject_unused();
-    return n;
+// The module's parameters as one line ("pe 4, simd 8"), after the kind read them.
+std::string summary_of(io::ConfigNode& n) {
+    std::string s;
+    for (const auto& k : n.keys())
+        if (k != "kind") s += (s.empty() ? "" : ", ") + k + " " + n.text(k);
+    return s;
 }
 
 // The sidecar of a report: "csynth.xml" -> "params.yaml" at the end of its name.
@@ -334,7 +170,7 @@ struct Fitted {
 
 Fitted fit_group(const std::string& kind, const std::string& resource, const std::vector<const CalibrationModule*>& mods,
                  const ResourceModel& m) {
-    const auto& coefs = coefficients_for(kind, resource);
+    const auto coefs = coefficients_for(kind, resource);
     const std::size_t k = coefs.size(), n = mods.size();
     const auto& model = resource_model_of(kind);
     Fitted out;
@@ -422,11 +258,11 @@ CalibrationResult calibrate(const std::string& dir, const ResourceModel& model) 
         mod.file = file;
         mod.name = rep.top.empty() ? fs::path(file).filename().string() : rep.top;
         mod.measured = Resources{rep.lut, rep.ff, rep.bram18, 0, rep.dsp};
-        Params p;
-        std::string kind;
         // Naming convention first (the sidecar overrides it): <kind>[_<key><integer>]*.
+        YAML::Node tokens(YAML::NodeType::Map);
         const std::string top = lower(rep.top);
-        kind = kind_from_name(top);
+        std::string kind = kind_from_name(top);
+        std::string where = file + ": module name '" + rep.top + "'";
         if (!kind.empty()) {
             std::stringstream ss(top);
             std::string tok;
@@ -441,32 +277,24 @@ CalibrationResult calibrate(const std::string& dir, const ResourceModel& model) 
                 if (d == 0 || d == tok.size()) continue;
                 bool digits = true;
                 for (std::size_t i = d; i < tok.size(); ++i) digits = digits && std::isdigit((unsigned char)tok[i]);
-                if (digits) p.num[canonical_key(tok.substr(0, d))] = std::stod(tok.substr(d));
+                if (digits) tokens[canonical_key(tok.substr(0, d))] = tok.substr(d);
             }
-            p.where = file + ": module name '" + rep.top + "'";
             mod.source = "module name";
         }
+        YAML::Node params = tokens;
         const std::string side = sidecar_of(file);
         if (fs::exists(side)) {
-            io::ConfigNode n = io::ConfigNode::load(side);
-            Params q;
-            q.where = side;
-            for (const auto& key : n.keys()) {
-                if (key == "kind") {
-                    kind = n.choice("kind", "", kinds());
-                } else if (key == "variant" || key == "res_type" || key == "ram_style" || key == "sampling") {
-                    q.text[key] = n.text(key);
-                } else {
-                    q.num[key] = n.number(key, 0, 0, 1e12);
-                }
-            }
-            n.reject_unknown_keys();
-            if (kind.empty()) throw InputError(side + ": field 'kind': missing, and the module name '" + rep.top +
-                                               "' names no stage kind");
+            io::ConfigNode n = io::ConfigNode::load(side);  // the file's own checks (size, duplicate keys, ...)
+            if (n.has("kind")) kind = n.choice("kind", "", kinds());
+            if (kind.empty())
+                throw InputError(side + ": field 'kind': missing, and the module name '" + rep.top +
+                                 "' names no stage kind");
             // Name tokens the sidecar does not restate stay (the sidecar wins).
-            for (const auto& [k2, v] : p.num)
-                if (!q.num.count(k2)) q.num[k2] = v;
-            p = q;
+            params = YAML::LoadFile(side);
+            if (!params.IsMap()) params = YAML::Node(YAML::NodeType::Map);
+            for (const auto& t : tokens)
+                if (!params[t.first.as<std::string>()]) params[t.first.as<std::string>()] = t.second;
+            where = side;
             mod.source = side;
         }
         if (kind.empty()) {
@@ -474,10 +302,13 @@ CalibrationResult calibrate(const std::string& dir, const ResourceModel& model) 
                                 rep.top + "' names no stage kind (docs/calibrate.md)");
             continue;
         }
+        io::ConfigNode p(params, where, "");
+        if (p.has("kind")) (void)p.text("kind");
         mod.kind = kind;
-        mod.node = make_node(kind, p);
+        mod.node = graph::stage_kind(kind).calibration_stage(p);
+        p.reject_unknown_keys();
         mod.node.name = mod.name;
-        mod.params = p.summary();
+        mod.params = summary_of(p);
         r.modules.push_back(std::move(mod));
     }
     if (r.modules.empty()) {
@@ -493,7 +324,7 @@ CalibrationResult calibrate(const std::string& dir, const ResourceModel& model) 
         if (mods.empty()) continue;
         for (const char* resource : {"lut", "ff"}) {
             Fitted f = fit_group(kind, resource, mods, model);
-            const auto& coefs = coefficients_for(kind, resource);
+            const auto coefs = coefficients_for(kind, resource);
             for (std::size_t j = 0; j < coefs.size(); ++j) coefs[j].ref(after) = f.values[j];
             r.fits.push_back(std::move(f.fit));
         }

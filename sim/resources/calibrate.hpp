@@ -10,17 +10,10 @@
 // resource model (model(c_j = 1) - model(all = 0)), so the fit uses the very formulas the
 // estimates use. Non-negative least squares over the reports of that kind; coefficients
 // whose feature columns the reports cannot separate (linearly dependent on earlier ones,
-// in the priority order below, or more coefficients than reports) keep their values.
-//   mvau          LUT: base_lut, lut_scale
-//                 FF:  base_ff, input_ff_per_bit, weight_ff_per_bit, product_ff_stages,
-//                      dsp_product_ff_stages, acc_ff_per_bit, output_ff_per_bit
-//   relu, maxpool LUT: base_lut, lut_per_bit            FF: base_ff, ff_per_bit
-//   add           LUT: base_lut, adder_lut_per_bit, lut_per_bit   FF: base_ff, ff_per_bit
-//   split         LUT: base_lut                         FF: base_ff, ff_per_bit
-//   dwc           LUT: base_lut, mux_lut_per_bit        FF: base_ff, ff_per_bit
-//   label_select  LUT: base_lut, compare_lut_per_bit, mux_lut_per_bit   FF: base_ff, ff_per_bit
-//   grouper       LUT: base_lut, sub_lut_per_bit, adder_lut_per_bit, select_lut_per_bit
-//                 FF:  base_ff, pe_ff_stages, select_ff_per_bit, output_ff_per_bit
+// in the schema's order, or more coefficients than reports) keep their values. Which
+// coefficients a kind's LUT and FF fits move is its schema's `fit` (resources/<kind>.cpp;
+// `hls4pc-sim info KIND` lists them); the parameters a report's stage takes are the kind's
+// calibration_stage (sim/stages/<kind>.cpp, docs/calibrate.md).
 // BRAM18 and DSP are structural (memory tiling, DSP tiles): compared, not fitted.
 #pragma once
 

@@ -5,7 +5,8 @@
 #include <limits>
 
 #include "io/yaml_config.hpp"
-#include "resources/resources.hpp"
+#include "graph/stage_kind.hpp"
+#include "resources/resource_model_of.hpp"
 #include "util/error.hpp"
 
 namespace hls4pc::resources {
@@ -31,17 +32,53 @@ std::string req_choice(io::ConfigNode& n, const std::string& key, const std::vec
     return n.choice(key, choices.front(), choices);
 }
 
-LaneCoeffs read_lanes(io::ConfigNode& root, const std::string& kind) {
-    io::ConfigNode n = root.child(kind);
-    LaneCoeffs c;
-    c.base_lut = req(n, "base_lut");
-    c.base_ff = req(n, "base_ff");
-    if (kind != "split") c.lut_per_bit = req(n, "lut_per_bit");
-    c.ff_per_bit = req(n, "ff_per_bit");
-    if (kind == "add") c.adder_lut_per_bit = req(n, "adder_lut_per_bit");
-    if (kind == "maxpool") c.buffer_ff_max_depth = req(n, "buffer_ff_max_depth", 0, 1 << 20);
+// Reads a section by its schema into `target` (the section's struct): every field required,
+// unknown fields refused.
+void read_section(io::ConfigNode& root, const CoefficientSection& section, void* target) {
+    io::ConfigNode n = root.child(section.name);
+    for (const auto& f : section.fields) {
+        if (!f.choices.empty()) f.text(target) = req_choice(n, f.key, f.choices);
+        else f.number(target) = req(n, f.key, f.lo, f.hi);
+    }
     n.reject_unknown_keys();
-    return c;
+}
+
+// The sections every model has besides the stage kinds' own.
+const std::vector<CoefficientSection>& shared_sections() {
+    static const std::vector<CoefficientSection> s = {
+        SectionSchema<MemoryCoeffs>("memory")
+            .number("lutram_depth", &MemoryCoeffs::lutram_depth, "words a LUT column holds", FitTarget::None, 1, 1 << 20)
+            .number("lutram_luts_per_bit", &MemoryCoeffs::lutram_luts_per_bit, "LUTs a bit of width per column",
+                    FitTarget::None, 0, 64)
+            .number("auto_lutram_max_depth", &MemoryCoeffs::auto_lutram_max_depth,
+                    "ram_style auto: LUTRAM at or below this depth, else BRAM", FitTarget::None, 0, 1 << 30),
+        SectionSchema<MultiplierCoeffs>("multiplier")
+            .number("k_ceil", &MultiplierCoeffs::k_ceil, "LUT multiplier: k_ceil * s * ceil(s / ceil_bits)",
+                    FitTarget::None, -kBig, kBig)
+            .number("ceil_bits", &MultiplierCoeffs::ceil_bits, "LUT multiplier: inputs a LUT takes", FitTarget::None,
+                    1, 1024)
+            .number("k_sum", &MultiplierCoeffs::k_sum, "LUT multiplier: k_sum * s", FitTarget::None, -kBig, kBig)
+            .number("k_prod", &MultiplierCoeffs::k_prod, "LUT multiplier: k_prod * a * b", FitTarget::None, -kBig, kBig)
+            .number("k_const", &MultiplierCoeffs::k_const, "LUT multiplier: a constant", FitTarget::None, -kBig, kBig)
+            .number("dsp_a_bits", &MultiplierCoeffs::dsp_a_bits, "DSP multiplier port A width", FitTarget::None, 1, 128)
+            .number("dsp_b_bits", &MultiplierCoeffs::dsp_b_bits, "DSP multiplier port B width", FitTarget::None, 1, 128),
+        SectionSchema<FifoCoeffs>("fifo")
+            .number("srl_max_depth", &FifoCoeffs::srl_max_depth, "SRL up to this depth (words), BRAM above",
+                    FitTarget::None, 0, 1 << 30)
+            .number("srl_depth", &FifoCoeffs::srl_depth, "words a shift-register LUT holds", FitTarget::None, 1, 1 << 20)
+            .number("ctrl_lut_per_addr_bit", &FifoCoeffs::ctrl_lut_per_addr_bit, "control LUTs an address bit")
+            .number("ctrl_ff_per_addr_bit", &FifoCoeffs::ctrl_ff_per_addr_bit, "control FFs an address bit")
+            .number("output_ff_per_bit", &FifoCoeffs::output_ff_per_bit, "FFs a bit of the output register")
+            .number("base_lut", &FifoCoeffs::base_lut, "LUTs a FIFO")
+            .number("base_ff", &FifoCoeffs::base_ff, "FFs a FIFO"),
+        SectionSchema<Resources>("shell")
+            .number("lut", &Resources::lut, "LUTs of the shell (AXI DMA, interconnect, PS glue)")
+            .number("ff", &Resources::ff, "FFs of the shell")
+            .number("bram18", &Resources::bram18, "RAMB18s of the shell")
+            .number("lutram", &Resources::lutram, "LUTs as memory of the shell")
+            .number("dsp", &Resources::dsp, "DSPs of the shell"),
+    };
+    return s;
 }
 
 std::string lower(std::string s) {
@@ -57,104 +94,15 @@ ResourceModel load_resource_model(const std::string& path) {
     m.file = path;
     m.name = root.text("name");
     m.safe_fraction = req(root, "safe_fraction", 0.01, 1.0);
-    {
-        auto n = root.child("memory");
-        m.memory.lutram_depth = req(n, "lutram_depth", 1, 1 << 20);
-        m.memory.lutram_luts_per_bit = req(n, "lutram_luts_per_bit", 0, 64);
-        m.memory.auto_lutram_max_depth = req(n, "auto_lutram_max_depth", 0, 1 << 30);
-        n.reject_unknown_keys();
-    }
-    {
-        auto n = root.child("multiplier");
-        m.multiplier.k_ceil = req(n, "k_ceil", -kBig, kBig);
-        m.multiplier.ceil_bits = req(n, "ceil_bits", 1, 1024);
-        m.multiplier.k_sum = req(n, "k_sum", -kBig, kBig);
-        m.multiplier.k_prod = req(n, "k_prod", -kBig, kBig);
-        m.multiplier.k_const = req(n, "k_const", -kBig, kBig);
-        m.multiplier.dsp_a_bits = req(n, "dsp_a_bits", 1, 128);
-        m.multiplier.dsp_b_bits = req(n, "dsp_b_bits", 1, 128);
-        n.reject_unknown_keys();
-    }
-    {
-        auto n = root.child("mvau");
-        auto& c = m.mvau;
-        c.base_lut = req(n, "base_lut");
-        c.base_ff = req(n, "base_ff");
-        c.lut_scale = req(n, "lut_scale", 0, 100);
-        c.adder_lut_per_bit = req(n, "adder_lut_per_bit");
-        c.acc_lut_per_bit = req(n, "acc_lut_per_bit");
-        c.output_lut_per_bit = req(n, "output_lut_per_bit");
-        c.dsp_adder_lut_scale = req(n, "dsp_adder_lut_scale", 0, 100);
-        c.input_ff_per_bit = req(n, "input_ff_per_bit");
-        c.weight_ff_per_bit = req(n, "weight_ff_per_bit");
-        c.product_ff_stages = req(n, "product_ff_stages");
-        c.dsp_product_ff_stages = req(n, "dsp_product_ff_stages");
-        c.acc_ff_per_bit = req(n, "acc_ff_per_bit");
-        c.output_ff_per_bit = req(n, "output_ff_per_bit");
-        n.reject_unknown_keys();
-    }
-    m.split = read_lanes(root, "split");
-    m.relu = read_lanes(root, "relu");
-    m.add = read_lanes(root, "add");
-    m.maxpool = read_lanes(root, "maxpool");
-    {
-        auto n = root.child("dwc");
-        m.dwc.base_lut = req(n, "base_lut");
-        m.dwc.base_ff = req(n, "base_ff");
-        m.dwc.mux_lut_per_bit = req(n, "mux_lut_per_bit");
-        m.dwc.ff_per_bit = req(n, "ff_per_bit");
-        n.reject_unknown_keys();
-    }
-    {
-        auto n = root.child("label_select");
-        auto& c = m.label_select;
-        c.base_lut = req(n, "base_lut");
-        c.base_ff = req(n, "base_ff");
-        c.compare_lut_per_bit = req(n, "compare_lut_per_bit");
-        c.mux_lut_per_bit = req(n, "mux_lut_per_bit");
-        c.ff_per_bit = req(n, "ff_per_bit");
-        n.reject_unknown_keys();
-    }
-    {
-        auto n = root.child("grouper");
-        auto& c = m.grouper;
-        c.base_lut = req(n, "base_lut");
-        c.base_ff = req(n, "base_ff");
-        c.ram_style = req_choice(n, "ram_style", {"block", "distributed", "auto"});
-        c.bank_ports = req(n, "bank_ports", 1, 64);
-        c.index_bits = req(n, "index_bits", 1, 64);
-        c.pe_multiplier = req_choice(n, "pe_multiplier", {"lut", "dsp"});
-        c.sub_lut_per_bit = req(n, "sub_lut_per_bit");
-        c.adder_lut_per_bit = req(n, "adder_lut_per_bit");
-        c.pe_ff_stages = req(n, "pe_ff_stages");
-        c.select_lut_per_bit = req(n, "select_lut_per_bit");
-        c.select_ff_per_bit = req(n, "select_ff_per_bit");
-        c.output_ff_per_bit = req(n, "output_ff_per_bit");
-        n.reject_unknown_keys();
-    }
-    {
-        auto n = root.child("fifo");
-        auto& c = m.fifo;
-        c.srl_max_depth = req(n, "srl_max_depth", 0, 1 << 30);
-        c.srl_depth = req(n, "srl_depth", 1, 1 << 20);
-        c.ctrl_lut_per_addr_bit = req(n, "ctrl_lut_per_addr_bit");
-        c.ctrl_ff_per_addr_bit = req(n, "ctrl_ff_per_addr_bit");
-        c.output_ff_per_bit = req(n, "output_ff_per_bit");
-        c.base_lut = req(n, "base_lut");
-        c.base_ff = req(n, "base_ff");
-        n.reject_unknown_keys();
-    }
-    {
-        auto n = root.child("shell");
-        m.shell.lut = req(n, "lut");
-        m.shell.ff = req(n, "ff");
-        m.shell.bram18 = req(n, "bram18");
-        m.shell.lutram = req(n, "lutram");
-        m.shell.dsp = req(n, "dsp");
-        n.reject_unknown_keys();
-        if (m.shell.lutram > m.shell.lut)
-            throw InputError(n.where("lutram") + ": " + std::to_string(m.shell.lutram) +
-                             " LUTs as memory, more than the shell's " + std::to_string(m.shell.lut) + " LUTs");
+    void* shared_targets[] = {&m.memory, &m.multiplier, &m.fifo, &m.shell};
+    for (std::size_t i = 0; i < shared_sections().size(); ++i) read_section(root, shared_sections()[i], shared_targets[i]);
+    if (m.shell.lutram > m.shell.lut)
+        throw InputError(root.child("shell").where("lutram") + ": " + std::to_string(m.shell.lutram) +
+                         " LUTs as memory, more than the shell's " + std::to_string(m.shell.lut) + " LUTs");
+    for (const graph::StageKindDescriptor* kind : graph::all_stage_kinds()) {
+        const CoefficientSection section = kind->resources->coefficients();
+        std::any& data = m.stages[section.name] = section.make();
+        read_section(root, section, section.data(data));
     }
     root.reject_unknown_keys();
     return m;

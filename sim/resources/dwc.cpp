@@ -10,9 +10,17 @@ namespace hls4pc::resources {
 namespace {
 class DwcResources final : public ResourceModelOf {
 public:
+    CoefficientSection coefficients() const override {
+        return SectionSchema<DwcCoeffs>("dwc")
+            .number("base_lut", &DwcCoeffs::base_lut, "control LUTs", FitTarget::Lut)
+            .number("base_ff", &DwcCoeffs::base_ff, "control FFs", FitTarget::Ff)
+            .number("mux_lut_per_bit", &DwcCoeffs::mux_lut_per_bit, "LUTs a bit of each width-changing step",
+                    FitTarget::Lut)
+            .number("ff_per_bit", &DwcCoeffs::ff_per_bit, "FFs a bit of the lcm(in, out)-lane buffer", FitTarget::Ff);
+    }
     StageResources estimate_stage(const graph::StageNode& n, const ResourceModel& m) const override {
         const auto& c = std::get<kernels::DwcConfig>(n.config);
-        const auto& k = m.dwc;
+        const auto& k = m.stage<DwcCoeffs>("dwc");
         const std::uint64_t in = (std::uint64_t)c.in_word_bits(), o = (std::uint64_t)c.out_word_bits();
         const std::uint64_t lcm = (std::uint64_t)c.lcm_lanes() * (std::uint64_t)c.format.width;
         double mux_bits = 0, counters = 0;

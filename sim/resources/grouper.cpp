@@ -21,9 +21,28 @@ int distance_bits(const kernels::GrouperConfig& c) { return c.distance.use_doubl
 
 class GrouperResources final : public ResourceModelOf {
 public:
+    CoefficientSection coefficients() const override {
+        using C = GrouperCoeffs;
+        return SectionSchema<C>("grouper")
+            .number("base_lut", &C::base_lut, "control and the LFSR, LUTs", FitTarget::Lut)
+            .number("base_ff", &C::base_ff, "control and the LFSR, FFs", FitTarget::Ff)
+            .choice("ram_style", &C::ram_style, {"block", "distributed", "auto"}, "memory kind of its buffers")
+            .number("bank_ports", &C::bank_ports, "reads a buffer bank serves a cycle", FitTarget::None, 1, 64)
+            .number("index_bits", &C::index_bits, "bits of a point index", FitTarget::None, 1, 64)
+            .choice("pe_multiplier", &C::pe_multiplier, {"lut", "dsp"}, "the distance PEs' squarers in LUTs or DSPs")
+            .number("sub_lut_per_bit", &C::sub_lut_per_bit, "LUTs a bit of the 3 subtractors of a PE", FitTarget::Lut)
+            .number("adder_lut_per_bit", &C::adder_lut_per_bit, "LUTs a bit of the 2 adders of a PE", FitTarget::Lut)
+            .number("pe_ff_stages", &C::pe_ff_stages, "registers a PE, in distance-format words", FitTarget::Ff)
+            .number("select_lut_per_bit", &C::select_lut_per_bit, "LUTs a distance + index bit, per candidate",
+                    FitTarget::Lut)
+            .number("select_ff_per_bit", &C::select_ff_per_bit,
+                    "FFs a distance + index bit of the running minimum and the candidates", FitTarget::Ff)
+            .number("output_ff_per_bit", &C::output_ff_per_bit, "FFs a bit of the output vector and the center",
+                    FitTarget::Ff);
+    }
     StageResources estimate_stage(const graph::StageNode& n, const ResourceModel& m) const override {
         const auto& c = std::get<kernels::GrouperConfig>(n.config);
-        const auto& k = m.grouper;
+        const auto& k = m.stage<GrouperCoeffs>("grouper");
         const std::uint64_t N = (std::uint64_t)c.N, X = (std::uint64_t)c.PEs;
         const std::uint64_t banks = (std::uint64_t)std::ceil((double)X / k.bank_ports);
         const std::uint64_t bank_depth = (N + banks - 1) / banks;
@@ -63,7 +82,7 @@ public:
 }  // namespace
 
 Resources grouper_pe_cost(const kernels::GrouperConfig& c, const ResourceModel& m) {
-    const auto& k = m.grouper;
+    const auto& k = m.stage<GrouperCoeffs>("grouper");
     const int wd = distance_bits(c);
     Resources pe;
     pe.lut = 3 * k.sub_lut_per_bit * wd + 2 * k.adder_lut_per_bit * wd;

@@ -7,9 +7,19 @@ namespace hls4pc::resources {
 namespace {
 class LabelSelectResources final : public ResourceModelOf {
 public:
+    CoefficientSection coefficients() const override {
+        using C = LabelSelectCoeffs;
+        return SectionSchema<C>("label_select")
+            .number("base_lut", &C::base_lut, "control LUTs", FitTarget::Lut)
+            .number("base_ff", &C::base_ff, "control FFs", FitTarget::Ff)
+            .number("compare_lut_per_bit", &C::compare_lut_per_bit, "LUTs a score bit, per lane per top entry",
+                    FitTarget::Lut)
+            .number("mux_lut_per_bit", &C::mux_lut_per_bit, "LUTs a score + label bit, per top entry", FitTarget::Lut)
+            .number("ff_per_bit", &C::ff_per_bit, "FFs a bit of the top list and the input word", FitTarget::Ff);
+    }
     StageResources estimate_stage(const graph::StageNode& n, const ResourceModel& m) const override {
         const auto& c = std::get<kernels::LabelSelectConfig>(n.config);
-        const auto& k = m.label_select;
+        const auto& k = m.stage<LabelSelectCoeffs>("label_select");
         const double w = c.input.width, l = c.label_bits, pe = c.pe, top = c.num_top;
         StageResources out;
         out.res.lut = k.base_lut + pe * top * k.compare_lut_per_bit * w + top * k.mux_lut_per_bit * (w + l);

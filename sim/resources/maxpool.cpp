@@ -8,9 +8,20 @@ namespace hls4pc::resources {
 namespace {
 class MaxPoolResources final : public ResourceModelOf {
 public:
+    CoefficientSection coefficients() const override {
+        return SectionSchema<LaneCoeffs>("maxpool")
+            .number("base_lut", &LaneCoeffs::base_lut, "control LUTs", FitTarget::Lut)
+            .number("base_ff", &LaneCoeffs::base_ff, "control FFs", FitTarget::Ff)
+            .number("lut_per_bit", &LaneCoeffs::lut_per_bit, "LUTs a bit of a lane: comparator + 2:1 mux",
+                    FitTarget::Lut)
+            .number("ff_per_bit", &LaneCoeffs::ff_per_bit, "FFs a bit of a lane's output register", FitTarget::Ff)
+            .number("buffer_ff_max_depth", &LaneCoeffs::buffer_ff_max_depth,
+                    "words of the running-max pixel kept in FFs; deeper ones by the memory auto rule",
+                    FitTarget::None, 0, 1 << 20);
+    }
     StageResources estimate_stage(const graph::StageNode& n, const ResourceModel& m) const override {
         const auto& c = std::get<kernels::MaxPoolConfig>(n.config);
-        const auto& k = m.maxpool;
+        const auto& k = m.stage<LaneCoeffs>("maxpool");
         const double lanes = c.simd;
         const std::uint64_t words = (std::uint64_t)c.fold();
         const std::uint64_t word_bits = (std::uint64_t)c.simd * c.input.width;

@@ -21,9 +21,30 @@ std::string fmt(double v) { return std::to_string((long long)std::llround(v)); }
 
 class MvauResources final : public ResourceModelOf {
 public:
+    CoefficientSection coefficients() const override {
+        using C = MvauCoeffs;
+        return SectionSchema<C>("mvau")
+            .number("base_lut", &C::base_lut, "control LUTs, once a layer", FitTarget::Lut)
+            .number("base_ff", &C::base_ff, "loop counters, FSM, handshakes: FFs once a layer", FitTarget::Ff)
+            .number("lut_scale", &C::lut_scale, "scale on the per-PE datapath LUTs (FINN's c1)", FitTarget::Lut, 0, 100)
+            .number("adder_lut_per_bit", &C::adder_lut_per_bit, "LUTs an accumulator bit of each SIMD adder")
+            .number("acc_lut_per_bit", &C::acc_lut_per_bit, "LUTs an accumulator bit of a PE's bias add")
+            .number("output_lut_per_bit", &C::output_lut_per_bit, "LUTs an output bit of a PE's Q_Out conversion")
+            .number("dsp_adder_lut_scale", &C::dsp_adder_lut_scale,
+                    "res_type dsp: share of the adder LUTs left in fabric", FitTarget::None, 0, 100)
+            .number("input_ff_per_bit", &C::input_ff_per_bit, "FFs a bit of the input word (SIMD lanes)", FitTarget::Ff)
+            .number("weight_ff_per_bit", &C::weight_ff_per_bit, "FFs a bit of the weight word (PE*SIMD lanes)",
+                    FitTarget::Ff)
+            .number("product_ff_stages", &C::product_ff_stages, "registered product stages, LUT multipliers",
+                    FitTarget::Ff)
+            .number("dsp_product_ff_stages", &C::dsp_product_ff_stages, "registered product stages, DSP multipliers",
+                    FitTarget::Ff)
+            .number("acc_ff_per_bit", &C::acc_ff_per_bit, "FFs a bit of a PE's accumulator", FitTarget::Ff)
+            .number("output_ff_per_bit", &C::output_ff_per_bit, "FFs a bit of a PE's output", FitTarget::Ff);
+    }
     StageResources estimate_stage(const graph::StageNode& n, const ResourceModel& m) const override {
         const auto& c = std::get<kernels::MvauConfig>(n.config);
-        const auto& k = m.mvau;
+        const auto& k = m.stage<MvauCoeffs>("mvau");
         const bool dsp = n.res_type == "dsp";
         const double pe = c.pe, simd = c.simd;
         const int wi = c.input.width, ww = c.weight.width, wb = c.bias.width, wm = c.mul.width, wa = c.acc.width,
@@ -67,7 +88,7 @@ public:
 }  // namespace
 
 MacLaneCost mvau_lane_cost(const kernels::MvauConfig& c, const ResourceModel& m) {
-    const auto& k = m.mvau;
+    const auto& k = m.stage<MvauCoeffs>("mvau");
     const int wi = c.input.width, ww = c.weight.width, wa = c.acc.width;
     MacLaneCost l;
     l.lut_lane_luts = k.lut_scale * (multiplier_luts(m.multiplier, wi, ww) + k.adder_lut_per_bit * wa);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "graph/stage_kind.hpp"
 #include "resources/resource_model_of.hpp"
 #include "timing/latency_model.hpp"
 
@@ -31,7 +32,7 @@ ResourceEstimate estimate_resources(const graph::Graph& g, const std::vector<std
     e.device = d;
     e.safe_fraction = m.safe_fraction;
     for (const auto& s : g.stages) {
-        const StageResources r = resource_model_of(s.kind()).estimate_stage(s, m);
+        const StageResources r = graph::stage_kind_of(s.config).resources->estimate_stage(s, m);
         e.stages.push_back(StageResourceEstimate{s.name, s.kind(), r.res, r.notes});
         e.stages_total += r.res;
     }

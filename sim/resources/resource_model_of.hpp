@@ -1,5 +1,5 @@
-// The resource model of a stage kind: one file each (resources/<kind>.cpp), registered by
-// kind name in registry.cpp, like the latency models (timing/latency_model.cpp). FIFOs and
+// The resource model of a stage kind: one file each (resources/<kind>.cpp), named by the
+// kind's descriptor (sim/stages/<kind>.cpp), like the latency models (timing/<kind>.cpp). FIFOs and
 // the shell are not stages: resources/fifo.cpp and resources/shell.cpp.
 #pragma once
 
@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "graph/graph.hpp"
+#include "resources/coefficients.hpp"
 #include "resources/resources.hpp"
+#include "resources/stage_coefficients.hpp"
 
 namespace hls4pc::resources {
 
@@ -21,13 +23,15 @@ class ResourceModelOf {
 public:
     virtual ~ResourceModelOf() = default;
     virtual StageResources estimate_stage(const graph::StageNode& stage, const ResourceModel& m) const = 0;
+    // Its section of hw_config/resource_model.yaml: what the loader reads and calibrate fits.
+    virtual CoefficientSection coefficients() const = 0;
     Resources estimate(const graph::StageNode& stage, const ResourceModel& m) const {
         return estimate_stage(stage, m).res;
     }
 };
 
-// The model registered for a kind ("mvau", "relu", ...); throws std::logic_error for an
-// unknown kind.
+// The model of a kind ("mvau", "relu", ...: its descriptor's, graph/stage_kind.hpp);
+// throws std::logic_error for an unknown kind.
 const ResourceModelOf& resource_model_of(const std::string& kind);
 
 std::unique_ptr<ResourceModelOf> make_split_resources();

@@ -4,7 +4,10 @@
 // loaders require every field and reject unknown ones. docs/resources.md explains each model.
 #pragma once
 
+#include <any>
 #include <cstdint>
+#include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -33,7 +36,8 @@ struct Device {
     Resources capacity() const { return Resources{lut, ff, bram18, lutram, dsp}; }
 };
 
-// ---- coefficients (one struct per section of resource_model.yaml) --------------------------
+// ---- coefficients (one struct per section of resource_model.yaml; the stage kinds' own in
+// resources/stage_coefficients.hpp) ----------------------------------------------------------
 
 // Memories: distributed RAM granularity and the ram_style "auto" rule.
 struct MemoryCoeffs {
@@ -51,57 +55,6 @@ struct MultiplierCoeffs {
     double dsp_a_bits = 25, dsp_b_bits = 18;
 };
 
-struct MvauCoeffs {
-    double base_lut = 0, base_ff = 0;  // control, once a layer
-    double lut_scale = 0;              // FINN's c1 on the per-PE datapath
-    double adder_lut_per_bit = 0;      // SIMD adders of acc width a PE
-    double acc_lut_per_bit = 0;        // the bias add / accumulator, a PE
-    double output_lut_per_bit = 0;     // Q_Out (rounding, saturation), a PE
-    double dsp_adder_lut_scale = 0;    // res_type dsp: share of the adder LUTs left in fabric
-    double input_ff_per_bit = 0;       // the input word (SIMD lanes)
-    double weight_ff_per_bit = 0;      // the weight word out of the memory (PE*SIMD lanes)
-    double product_ff_stages = 0;      // registered products, LUT multipliers
-    double dsp_product_ff_stages = 0;  // the same with DSPs (their registers are inside the DSP)
-    double acc_ff_per_bit = 0;         // accumulators, a PE
-    double output_ff_per_bit = 0;      // the output word, a PE
-};
-
-// Pixel-wise stages: a base and per-lane terms (bits of the lane's format).
-struct LaneCoeffs {
-    double base_lut = 0, base_ff = 0;
-    double lut_per_bit = 0;  // relu: zero mux + Q_Out; add: the conversion; maxpool: compare + mux
-    double ff_per_bit = 0;   // lane registers
-    double adder_lut_per_bit = 0;     // add only: the exact adder (max(Wa, Wb) + 1 bits)
-    double buffer_ff_max_depth = 0;   // maxpool only: pixel buffer in FF up to this many words
-};
-
-struct DwcCoeffs {
-    double base_lut = 0, base_ff = 0;
-    double mux_lut_per_bit = 0;  // per bit of each conversion step (FINN's cset_luts)
-    double ff_per_bit = 0;       // the lcm(in, out)-lane buffer
-};
-
-struct LabelSelectCoeffs {
-    double base_lut = 0, base_ff = 0;
-    double compare_lut_per_bit = 0;  // per lane per top entry, score bits
-    double mux_lut_per_bit = 0;      // per top entry, score + label bits
-    double ff_per_bit = 0;           // the top list and the input word
-};
-
-struct GrouperCoeffs {
-    double base_lut = 0, base_ff = 0;  // control, the LFSR
-    std::string ram_style;             // "block", "distributed" or "auto" for its buffers
-    double bank_ports = 0;             // reads a bank serves a cycle (BRAM true dual port: 2)
-    double index_bits = 0;             // point indices (index and sample buffers)
-    std::string pe_multiplier;         // "lut" or "dsp": the distance PEs' squarers
-    double sub_lut_per_bit = 0;        // 3 subtractors a PE
-    double adder_lut_per_bit = 0;      // 2 adders a PE (sum of 3 squares)
-    double pe_ff_stages = 0;           // registers a PE, in distance-format words
-    double select_lut_per_bit = 0;     // selection: per candidate, distance + index bits
-    double select_ff_per_bit = 0;      // running minimum and candidates, distance + index bits
-    double output_ff_per_bit = 0;      // the output vector (2D feature lanes) and the center
-};
-
 struct FifoCoeffs {
     double srl_max_depth = 0;        // SRL up to this depth (words), BRAM above (FINN: 256)
     double srl_depth = 0;            // words a shift-register LUT holds (SRLC32E: 32)
@@ -117,13 +70,27 @@ struct ResourceModel {
     double safe_fraction = 0.8;
     MemoryCoeffs memory;
     MultiplierCoeffs multiplier;
-    MvauCoeffs mvau;
-    LaneCoeffs split, relu, add, maxpool;
-    DwcCoeffs dwc;
-    LabelSelectCoeffs label_select;
-    GrouperCoeffs grouper;
     FifoCoeffs fifo;
     Resources shell;  // AXI DMA, interconnect, Zynq PS glue: fixed
+    // Each stage kind's coefficients by kind name: the struct its resource model's schema
+    // fills (resources/stage_coefficients.hpp for the built-in kinds).
+    std::map<std::string, std::any> stages;
+
+    // A kind's coefficients; std::logic_error when absent or of another type.
+    template <class T>
+    const T& stage(const std::string& kind) const {
+        auto it = stages.find(kind);
+        const T* p = it == stages.end() ? nullptr : std::any_cast<T>(&it->second);
+        if (!p) throw std::logic_error("resource model '" + name + "': no coefficients for stage kind '" + kind + "'");
+        return *p;
+    }
+    // The same for writing; a default-constructed struct when absent (models set in code).
+    template <class T>
+    T& stage(const std::string& kind) {
+        auto& a = stages[kind];
+        if (!a.has_value()) a = T{};
+        return std::any_cast<T&>(a);
+    }
 };
 
 // Loaders: every field required, unknown fields refused; errors name the file and field.

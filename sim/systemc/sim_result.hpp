@@ -34,6 +34,25 @@ struct FifoStats {
     std::int64_t min_depth = -1;      // smallest depth with the same throughput, -1 = not searched
 };
 
+// The statistics every stage and FIFO of a SystemC run keeps, declared once: the run
+// report's JSON keys and text columns and `info` read them from here. A kind's own
+// counters (overflows, hazards) are its descriptor's (graph/stage_kind.hpp).
+struct StageStatistic {
+    const char* key;   // the run report's JSON key
+    const char* unit;  // "cycles", "words"
+    const char* doc;
+    std::uint64_t StageStats::*member;
+};
+const std::vector<StageStatistic>& stage_statistics();
+
+struct FifoStatistic {
+    const char* key;
+    const char* unit;
+    const char* doc;
+    std::uint64_t FifoStats::*member;
+};
+const std::vector<FifoStatistic>& fifo_statistics();
+
 struct FrameTiming {
     std::uint64_t first_in = 0;  // cycle the frame's first input word entered the pipeline
     std::uint64_t last_out = 0;  // cycle its last output word left

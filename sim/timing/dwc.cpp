@@ -8,6 +8,10 @@ namespace hls4pc::timing {
 namespace {
 class DwcLatency final : public LatencyModel {
 public:
+    std::vector<std::string> loops() const override {
+        return {"pixel loop: pixels_in trips; per pixel max(words in, words out) cycles (one input word read or one output word written a cycle)",
+                "pipeline depth (latency.depth) once a frame"};
+    }
     FrameSchedule schedule(const graph::StageNode& n) const override {
         const auto& c = std::get<kernels::DwcConfig>(n.config);
         const std::uint64_t words =

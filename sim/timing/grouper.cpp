@@ -9,6 +9,12 @@ namespace hls4pc::timing {
 namespace {
 class GrouperLatency final : public LatencyModel {
 public:
+    std::vector<std::string> loops() const override {
+        return {"read loop: N trips (a point and its feature vector a cycle), II latency.ii",
+                "sampling: URS N index inits + N-1 shuffle steps; FPS NPOINT x 2 x ceil(N/X) (distance update, argmax)",
+                "group loop: NPOINT trips: center distances ceil(N/X) + selection sum_k ceil((N-k)/X) (insertion sort: none), then K neighbour vectors, one a cycle",
+                "pipeline depth (latency.depth) once a frame"};
+    }
     FrameSchedule schedule(const graph::StageNode& n) const override {
         const auto& c = std::get<kernels::GrouperConfig>(n.config);
         const std::uint64_t N = (std::uint64_t)c.N, X = (std::uint64_t)c.PEs, K = (std::uint64_t)c.S;

@@ -6,6 +6,10 @@ namespace hls4pc::timing {
 namespace {
 class LabelSelectLatency final : public LatencyModel {
 public:
+    std::vector<std::string> loops() const override {
+        return {"read loop: NumClasses/PE score words, one a cycle, at II (latency.ii)",
+                "then the label word; pipeline depth (latency.depth) once a frame"};
+    }
     FrameSchedule schedule(const graph::StageNode& n) const override {
         const auto& c = std::get<kernels::LabelSelectConfig>(n.config);
         const std::uint64_t words = (std::uint64_t)c.words_in();

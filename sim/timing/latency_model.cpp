@@ -1,8 +1,6 @@
 #include "timing/latency_model.hpp"
 
-#include <map>
-#include <memory>
-
+#include "graph/stage_kind.hpp"
 #include "timing/models.hpp"
 #include "util/error.hpp"
 
@@ -38,27 +36,11 @@ std::uint64_t effective_ii(const graph::LatencyParams& l, std::uint64_t fold) {
 
 std::uint64_t ceil_div(std::uint64_t a, std::uint64_t b) { return (a + b - 1) / b; }
 
-const LatencyModel& latency_model(const std::string& kind) {
-    static const std::map<std::string, std::unique_ptr<LatencyModel>> registry = [] {
-        std::map<std::string, std::unique_ptr<LatencyModel>> r;
-        r["split"] = make_split_latency();
-        r["mvau"] = make_mvau_latency();
-        r["relu"] = make_relu_latency();
-        r["maxpool"] = make_maxpool_latency();
-        r["add"] = make_add_latency();
-        r["dwc"] = make_dwc_latency();
-        r["grouper"] = make_grouper_latency();
-        r["label_select"] = make_label_select_latency();
-        return r;
-    }();
-    auto it = registry.find(kind);
-    if (it == registry.end()) throw std::logic_error("no latency model for stage kind '" + kind + "'");
-    return *it->second;
-}
+const LatencyModel& latency_model(const std::string& kind) { return *graph::stage_kind(kind).latency; }
 
 FrameSchedule stage_schedule(const graph::Graph& g, int stage) {
     const auto& node = g.stages[stage];
-    FrameSchedule s = latency_model(node.kind()).schedule(node);
+    FrameSchedule s = graph::stage_kind_of(node.config).latency->schedule(node);
     for (std::size_t p = 0; p < node.inputs.size(); ++p)
         if (node.inputs[p] >= 0 && s.tokens_read((int)p) != g.channels[node.inputs[p]].tokens_per_frame)
             throw std::logic_error("latency model of " + node.name + " reads " +

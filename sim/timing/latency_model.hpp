@@ -44,9 +44,12 @@ class LatencyModel {
 public:
     virtual ~LatencyModel() = default;
     virtual FrameSchedule schedule(const graph::StageNode& stage) const = 0;
+    // Its loops as a designer reads them (`info KIND`, docs/stages): what repeats, how
+    // often, at which II — the prose of schedule().
+    virtual std::vector<std::string> loops() const = 0;
 };
 
-// The model registered for a kind ("mvau", "relu", ...); throws for an unknown kind.
+// The model of a kind ("mvau", "relu", ...: its descriptor's); throws for an unknown kind.
 const LatencyModel& latency_model(const std::string& kind);
 // Convenience: the schedule of a stage, checked against its channels' token counts.
 FrameSchedule stage_schedule(const graph::Graph& g, int stage);

@@ -8,6 +8,11 @@ namespace hls4pc::timing {
 namespace {
 class MaxPoolLatency final : public LatencyModel {
 public:
+    std::vector<std::string> loops() const override {
+        return {"window loop: pixels_in/window trips; pixel loop: window pixels, each C/SIMD words at II (the library pipelines at II = SF: latency.ii \"fold\")",
+                "one output pixel (C/SIMD words) after the window's last pixel",
+                "pipeline depth (latency.depth) once a frame"};
+    }
     FrameSchedule schedule(const graph::StageNode& n) const override {
         const auto& c = std::get<kernels::MaxPoolConfig>(n.config);
         const std::uint64_t fold = (std::uint64_t)c.fold();

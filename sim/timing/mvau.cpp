@@ -7,6 +7,11 @@ namespace hls4pc::timing {
 namespace {
 class MvauLatency final : public LatencyModel {
 public:
+    std::vector<std::string> loops() const override {
+        return {"pixel loop: pixels_in trips (FC: one vector a frame)",
+                "fold loop: NF*SF trips a pixel (the conv buffer re-emits the SF input words once per neuron fold), at II (latency.ii; \"fold\" = SF)",
+                "pipeline depth (latency.depth) once a frame"};
+    }
     FrameSchedule schedule(const graph::StageNode& n) const override {
         const auto& c = std::get<kernels::MvauConfig>(n.config);
         const std::uint64_t iters = (std::uint64_t)c.neuron_fold() * c.synapse_fold();

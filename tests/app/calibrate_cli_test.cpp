@@ -14,6 +14,7 @@
 #include "resources/calibrate_xml.hpp"
 #include "resources/resource_model_of.hpp"
 #include "resources/resources.hpp"
+#include "resources/stage_coefficients.hpp"
 #include "support/run_cli.hpp"
 #include "support/scratch.hpp"
 #include "util/error.hpp"
@@ -84,16 +85,18 @@ graph::StageNode relu_node(int ch, int simd) {
 
 resources::ResourceModel truth_model() {
     auto m = resources::load_resource_model(resources::default_resource_model_path());
-    m.mvau.base_lut = 420;
-    m.mvau.lut_scale = 0.7;
-    m.mvau.base_ff = 180;
-    m.mvau.input_ff_per_bit = 1.5;
-    m.mvau.weight_ff_per_bit = 0.5;
-    m.mvau.acc_ff_per_bit = 1.25;
-    m.relu.base_lut = 25;
-    m.relu.lut_per_bit = 1.5;
-    m.relu.base_ff = 35;
-    m.relu.ff_per_bit = 1.2;
+    auto& mvau = m.stage<resources::MvauCoeffs>("mvau");
+    auto& relu = m.stage<resources::LaneCoeffs>("relu");
+    mvau.base_lut = 420;
+    mvau.lut_scale = 0.7;
+    mvau.base_ff = 180;
+    mvau.input_ff_per_bit = 1.5;
+    mvau.weight_ff_per_bit = 0.5;
+    mvau.acc_ff_per_bit = 1.25;
+    relu.base_lut = 25;
+    relu.lut_per_bit = 1.5;
+    relu.base_ff = 35;
+    relu.ff_per_bit = 1.2;
     return m;
 }
 
@@ -153,23 +156,23 @@ TEST_CASE("calibrate CLI: reports made from known coefficients are fitted back t
     CHECK(std::stod(m[4]) < 0.5);
 
     const auto fitted = resources::load_resource_model(out);
-    CHECK(fitted.mvau.base_lut == Approx(420).margin(3));
-    CHECK(fitted.mvau.lut_scale == Approx(0.7).epsilon(0.005));
-    CHECK(fitted.mvau.base_ff == Approx(180).margin(3));
-    CHECK(fitted.mvau.input_ff_per_bit == Approx(1.5).epsilon(0.02));
-    CHECK(fitted.mvau.weight_ff_per_bit == Approx(0.5).epsilon(0.02));
-    CHECK(fitted.mvau.acc_ff_per_bit == Approx(1.25).epsilon(0.02));
+    CHECK(fitted.stage<resources::MvauCoeffs>("mvau").base_lut == Approx(420).margin(3));
+    CHECK(fitted.stage<resources::MvauCoeffs>("mvau").lut_scale == Approx(0.7).epsilon(0.005));
+    CHECK(fitted.stage<resources::MvauCoeffs>("mvau").base_ff == Approx(180).margin(3));
+    CHECK(fitted.stage<resources::MvauCoeffs>("mvau").input_ff_per_bit == Approx(1.5).epsilon(0.02));
+    CHECK(fitted.stage<resources::MvauCoeffs>("mvau").weight_ff_per_bit == Approx(0.5).epsilon(0.02));
+    CHECK(fitted.stage<resources::MvauCoeffs>("mvau").acc_ff_per_bit == Approx(1.25).epsilon(0.02));
     // Not separable with one set of bit widths: kept as they were (equal to the truth here).
-    CHECK(fitted.mvau.product_ff_stages == base.mvau.product_ff_stages);
-    CHECK(fitted.mvau.output_ff_per_bit == base.mvau.output_ff_per_bit);
-    CHECK(fitted.relu.base_lut == Approx(25).margin(1));
-    CHECK(fitted.relu.lut_per_bit == Approx(1.5).epsilon(0.01));
-    CHECK(fitted.relu.base_ff == Approx(35).margin(1));
-    CHECK(fitted.relu.ff_per_bit == Approx(1.2).epsilon(0.01));
+    CHECK(fitted.stage<resources::MvauCoeffs>("mvau").product_ff_stages == base.stage<resources::MvauCoeffs>("mvau").product_ff_stages);
+    CHECK(fitted.stage<resources::MvauCoeffs>("mvau").output_ff_per_bit == base.stage<resources::MvauCoeffs>("mvau").output_ff_per_bit);
+    CHECK(fitted.stage<resources::LaneCoeffs>("relu").base_lut == Approx(25).margin(1));
+    CHECK(fitted.stage<resources::LaneCoeffs>("relu").lut_per_bit == Approx(1.5).epsilon(0.01));
+    CHECK(fitted.stage<resources::LaneCoeffs>("relu").base_ff == Approx(35).margin(1));
+    CHECK(fitted.stage<resources::LaneCoeffs>("relu").ff_per_bit == Approx(1.2).epsilon(0.01));
     // Everything else as it was.
     CHECK(fitted.name == base.name);
-    CHECK(fitted.maxpool.base_lut == base.maxpool.base_lut);
-    CHECK(fitted.grouper.base_lut == base.grouper.base_lut);
+    CHECK(fitted.stage<resources::LaneCoeffs>("maxpool").base_lut == base.stage<resources::LaneCoeffs>("maxpool").base_lut);
+    CHECK(fitted.stage<resources::GrouperCoeffs>("grouper").base_lut == base.stage<resources::GrouperCoeffs>("grouper").base_lut);
     CHECK(fitted.fifo.srl_max_depth == base.fifo.srl_max_depth);
     CHECK(fitted.shell.lut == base.shell.lut);
     CHECK(fitted.multiplier.k_ceil == base.multiplier.k_ceil);

@@ -98,7 +98,7 @@ struct MvauCase {
 
 }  // namespace
 
-TEST_CASE("stage CLI: mvau-conv, mvau-mac and mvau-fc match the golden MVAU", "[app][stage][mvau]") {
+TEST_CASE("stage CLI: mvau (old name mvau-conv), mvau --variant mac and --variant fc match the golden MVAU", "[app][stage][mvau]") {
     Dir d("stage-mvau");
     MvauCase m;
     std::mt19937_64 rng(11);
@@ -130,14 +130,14 @@ TEST_CASE("stage CLI: mvau-conv, mvau-mac and mvau-fc match the golden MVAU", "[
     CHECK_THAT(r.out, Catch::Contains("overflows in acc: " + std::to_string(conv.acc)));
 
     write_dump(d.file("rep.hex"), replicated, m.simd, m.input);
-    r = run_cli("stage mvau-mac --params " + d.file("conv.json") + " --in " + d.file("rep.hex") + mem + " --out " +
+    r = run_cli("stage mvau --variant mac --params " + d.file("conv.json") + " --in " + d.file("rep.hex") + mem + " --out " +
                 d.file("mac.hex"));
     REQUIRE(r.exit_code == 0);
     CHECK(read_dump(d.file("mac.hex"), m.pe, m.output) == conv.out);
 
     // FC: each vector is read once; the golden MAC sees it once per neuron fold.
     const golden::MvauResult fc_ref = golden::mvau(m.spec(true), matrix, bias, replicated);
-    r = run_cli("stage mvau-fc --params " + d.file("fc.json") + " --in " + d.file("in.hex") + mem + " --out " +
+    r = run_cli("stage mvau --variant fc --params " + d.file("fc.json") + " --in " + d.file("in.hex") + mem + " --out " +
                 d.file("fc.hex"));
     REQUIRE(r.exit_code == 0);
     CHECK_THAT(r.out, Catch::Contains("10 frame(s)"));  // one vector a frame
@@ -267,7 +267,7 @@ TEST_CASE("stage CLI: bad parameters and streams are errors naming key or file",
 
     r = run_cli("stage no-such-kind --params " + d.file("p.json") + " --in x --out y");
     CHECK(r.exit_code == 2);
-    CHECK_THAT(r.err, Catch::Contains("no-such-kind") && Catch::Contains("mvau-conv"));
+    CHECK_THAT(r.err, Catch::Contains("no-such-kind") && Catch::Contains("label_select") && Catch::Contains("stage --list"));
 
     MvauCase m;
     write_json(d.file("conv.json"), m.params_conv());
@@ -296,4 +296,45 @@ TEST_CASE("stage CLI: bad parameters and streams are errors naming key or file",
     r = run_cli("stage relu --params " + d.file("broken.json") + " --in " + d.file("in.hex") + " --out " + d.file("o.hex"));
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Catch::Contains("broken.json: not valid JSON"));
+}
+
+TEST_CASE("stage CLI: KIND --variant, old names as aliases, split, and bad variants", "[app][stage]") {
+    Dir d("stage-variants");
+    const fx::Format f = fx::Format::parse("ap_fixed<8,3,AP_RND_ZERO,AP_WRAP>");
+    std::mt19937_64 rng(5);
+    const auto in = random_raws(rng, 4 * 8, f);
+    write_dump(d.file("in.hex"), in, 4, f);
+    nlohmann::json p = {{"IFMChannels", 8}, {"IFMDim", 4}, {"SIMDWidth", 4}};
+    put_format(p, "Input", f);
+    write_json(d.file("split.json"), p);
+    auto r = run_cli("stage split --params " + d.file("split.json") + " --in " + d.file("in.hex") + " --out " +
+                     d.file("a.hex") + " --out2 " + d.file("b.hex"));
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(read_dump(d.file("a.hex"), 4, f) == in);
+    CHECK(read_dump(d.file("b.hex"), 4, f) == in);
+
+    // maxpool --variant window = the old maxpool-window, bit for bit.
+    nlohmann::json pool = {{"KernelDim", 2}, {"IFMChannels", 8}, {"IFMDim", 4}, {"Stride", 2}, {"Padding", 0},
+                           {"OFMChannels", 8}, {"OFMDim", 2}, {"SIMDWidth", 4}};
+    put_format(pool, "Input", f);
+    put_format(pool, "Output", f);
+    write_json(d.file("pool.json"), pool);
+    r = run_cli("stage maxpool --variant window --params " + d.file("pool.json") + " --in " + d.file("in.hex") +
+                " --out " + d.file("new.hex"));
+    REQUIRE(r.exit_code == 0);
+    r = run_cli("stage maxpool-window --params " + d.file("pool.json") + " --in " + d.file("in.hex") + " --out " +
+                d.file("old.hex"));
+    REQUIRE(r.exit_code == 0);
+    CHECK(testsupport::slurp(d.file("new.hex")) == testsupport::slurp(d.file("old.hex")));
+
+    r = run_cli("stage maxpool --variant diagonal --params " + d.file("pool.json") + " --in " + d.file("in.hex") +
+                " --out " + d.file("x.hex"));
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("diagonal") && Catch::Contains("pairwise, window"));
+    r = run_cli("stage maxpool-window --variant window --params " + d.file("pool.json") + " --in " + d.file("in.hex") +
+                " --out " + d.file("x.hex"));
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("maxpool --variant window"));
+    CHECK_FALSE(std::filesystem::exists(d.file("x.hex")));
 }

@@ -8,6 +8,7 @@
 
 #include "pipeline/pipeline_fixtures.hpp"
 #include "resources/resources.hpp"
+#include "resources/stage_coefficients.hpp"
 #include "util/error.hpp"
 
 using namespace hls4pc;
@@ -63,7 +64,7 @@ TEST_CASE("resources: the bundled resource model and device table load", "[resou
     CHECK(m.safe_fraction == Approx(0.8));
     CHECK(m.fifo.srl_max_depth == 256);
     CHECK(m.memory.lutram_depth == 64);
-    CHECK(m.grouper.ram_style == "block");
+    CHECK(m.stage<resources::GrouperCoeffs>("grouper").ram_style == "block");
     CHECK(m.shell.lut > 0);
 
     const auto devices = load_devices(default_devices_path());

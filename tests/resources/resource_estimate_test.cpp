@@ -196,7 +196,7 @@ TEST_CASE("resources: roofline: never below a folding that fits", "[resources][r
     CHECK(r.samples_per_second >= folding_sps * (1 - 1e-9));
     // With the whole grouper budget forced small, the kNN bound binds.
     ResourceModel m2 = m;
-    m2.grouper.sub_lut_per_bit = 200;  // distance PEs of ~23 k LUTs: a few fit
+    m2.stage<GrouperCoeffs>("grouper").sub_lut_per_bit = 200;  // distance PEs of ~23 k LUTs: a few fit
     const Roofline k = roofline(g, find_device(devices, "zc706"), m2, 100);
     CHECK(k.binding == "knn");
     CHECK(k.samples_per_second <= k.knn_bound_sps * (1 + 1e-9));

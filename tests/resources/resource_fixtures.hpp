@@ -6,6 +6,7 @@
 
 #include "graph/graph.hpp"
 #include "resources/resources.hpp"
+#include "resources/stage_coefficients.hpp"
 
 namespace testsupport {
 
@@ -16,7 +17,7 @@ inline hls4pc::resources::ResourceModel round_model() {
     m.safe_fraction = 0.8;
     m.memory = MemoryCoeffs{64, 1, 128};
     m.multiplier = MultiplierCoeffs{2, 6, -1, 0, 0, 25, 18};  // FINN's form: 80 LUT for 8 x 8
-    auto& v = m.mvau;
+    auto& v = m.stage<MvauCoeffs>("mvau");
     v.base_lut = 300;
     v.base_ff = 200;
     v.lut_scale = 1;
@@ -35,15 +36,15 @@ inline hls4pc::resources::ResourceModel round_model() {
     lane.base_ff = 20;
     lane.lut_per_bit = 1;
     lane.ff_per_bit = 1;
-    m.split = m.relu = lane;
-    m.add = lane;
-    m.add.adder_lut_per_bit = 1;
-    m.maxpool = lane;
-    m.maxpool.lut_per_bit = 2;
-    m.maxpool.buffer_ff_max_depth = 4;
-    m.dwc = DwcCoeffs{10, 20, 1, 1};
-    m.label_select = LabelSelectCoeffs{10, 20, 1, 1, 1};
-    auto& g = m.grouper;
+    m.stage<LaneCoeffs>("split") = m.stage<LaneCoeffs>("relu") = lane;
+    auto& add = m.stage<LaneCoeffs>("add") = lane;
+    add.adder_lut_per_bit = 1;
+    auto& maxpool = m.stage<LaneCoeffs>("maxpool") = lane;
+    maxpool.lut_per_bit = 2;
+    maxpool.buffer_ff_max_depth = 4;
+    m.stage<DwcCoeffs>("dwc") = DwcCoeffs{10, 20, 1, 1};
+    m.stage<LabelSelectCoeffs>("label_select") = LabelSelectCoeffs{10, 20, 1, 1, 1};
+    auto& g = m.stage<GrouperCoeffs>("grouper");
     g.base_lut = 100;
     g.base_ff = 100;
     g.ram_style = "block";

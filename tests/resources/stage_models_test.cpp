@@ -179,7 +179,7 @@ TEST_CASE("resources: grouper by hand", "[resources][grouper]") {
 
     // Squarers in DSPs: 3 x 4 DSP48E1 a PE (32 x 32 = 2 x 2 tiles of 25 x 18).
     ResourceModel md = m;
-    md.grouper.pe_multiplier = "dsp";
+    md.stage<GrouperCoeffs>("grouper").pe_multiplier = "dsp";
     r = resource_model_of("grouper").estimate_stage(n, md);
     CHECK(r.res.dsp == 4 * 12);
     CHECK(r.res.lut == Approx(4 * 160 + 384 + 100));

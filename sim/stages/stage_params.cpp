@@ -1,11 +1,11 @@
-#include "app/stage/stage_params.hpp"
+#include "stages/stage_params.hpp"
 
 #include <filesystem>
 #include <fstream>
 
 #include "util/error.hpp"
 
-namespace hls4pc::app::stage {
+namespace hls4pc::stages {
 
 StageParams StageParams::load(const std::string& path) {
     std::error_code ec;
@@ -149,4 +149,4 @@ void StageParams::require_divides(const std::string& divisor_key, int divisor, c
              "a positive divisor of " + value_key + " (" + std::to_string(value) + ")");
 }
 
-}  // namespace hls4pc::app::stage
+}  // namespace hls4pc::stages

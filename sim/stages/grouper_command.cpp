@@ -1,16 +1,16 @@
-// `stage` glue for the sampling kernels: urs, fps, {urs,fps}-knn-{selection,insertion},
-// grouper-urs, grouper-fps. Keys are the library's template parameters plus a few optional
-// keys of our own (docs/stage-command.md).
+// The grouper's `stage` variants: urs and fps (the whole grouper), urs-sampling,
+// fps-sampling, {urs,fps}-knn-{selection,insertion}. Keys are the library's template
+// parameters plus a few optional keys of our own (docs/stage-command.md).
 #include <algorithm>
 
-#include "app/stage/stage_kind.hpp"
+#include "stages/grouper_command.hpp"
 #include "kernels/fps.hpp"
 #include "kernels/grouper.hpp"
 #include "kernels/knn.hpp"
 #include "kernels/urs.hpp"
 #include "util/error.hpp"
 
-namespace hls4pc::app::stage {
+namespace hls4pc::stages {
 
 namespace {
 
@@ -219,28 +219,38 @@ StageOutputs run_grouper(StageParams& p, const StagePaths& paths, kernels::Sampl
     return r;
 }
 
-}  // namespace
 
-void add_sampling_stage_kinds(std::vector<StageKind>& kinds) {
-    StageKind urs{"urs", "uniform random sampling by LFSR (MAX_NPOINT index words a frame; no input)", false, false,
-                  false, run_urs};
-    urs.needs_in = false;
-    kinds.push_back(urs);
-    kinds.push_back({"fps", "farthest point sampling (N point words in, NPOINT index words out)", false, false, false,
-                     run_fps});
-    for (auto sampling : {kernels::Sampling::URS, kernels::Sampling::FPS})
-        for (auto sort : {kernels::KnnSort::Selection, kernels::KnnSort::Insertion}) {
-            const std::string name = std::string(sampling == kernels::Sampling::URS ? "urs" : "fps") + "-knn-" +
-                                     std::string(kernels::to_string(sort));
-            kinds.push_back({name, "sampling + kNN: NPOINT*K grouped neighbour point words a frame", false, false, false,
-                             [sampling, sort](StageParams& p, const StagePaths& s) {
-                                 return run_sample_knn(p, s, sampling, sort);
-                             }});
-        }
-    kinds.push_back({"grouper-urs", "URS + kNN + [neighbour, center] features (--in2 features, --out2 new xyz)", true,
-                     false, true, [](StageParams& p, const StagePaths& s) { return run_grouper(p, s, kernels::Sampling::URS); }});
-    kinds.push_back({"grouper-fps", "FPS + kNN + [neighbour, center] features (--in2 features, --out2 new xyz)", true,
-                     false, true, [](StageParams& p, const StagePaths& s) { return run_grouper(p, s, kernels::Sampling::FPS); }});
+StageRun sample_knn(kernels::Sampling sampling, kernels::KnnSort sort) {
+    return [sampling, sort](StageParams& p, const StagePaths& s) { return run_sample_knn(p, s, sampling, sort); };
+}
+StageRun whole_grouper(kernels::Sampling sampling) {
+    return [sampling](StageParams& p, const StagePaths& s) { return run_grouper(p, s, sampling); };
 }
 
-}  // namespace hls4pc::app::stage
+using kernels::KnnSort;
+using kernels::Sampling;
+const char* const kSampleKnn = "sampling + kNN: NPOINT*K grouped neighbour point words a frame";
+const std::vector<StageCommandVariant> kVariants = {
+    {"urs", "URS + kNN + [neighbour, center] features (--in2 features, --out2 new xyz)", true, false, true,
+     whole_grouper(Sampling::URS), true, {"grouper-urs"}},
+    {"fps", "FPS + kNN + [neighbour, center] features (--in2 features, --out2 new xyz)", true, false, true,
+     whole_grouper(Sampling::FPS), true, {"grouper-fps"}},
+    {"urs-sampling", "uniform random sampling by LFSR (MAX_NPOINT index words a frame; no input)", false, false,
+     false, run_urs, false, {"urs"}},
+    {"fps-sampling", "farthest point sampling (N point words in, NPOINT index words out)", false, false, false,
+     run_fps, true, {"fps"}},
+    {"urs-knn-selection", kSampleKnn, false, false, false, sample_knn(Sampling::URS, KnnSort::Selection), true,
+     {"urs-knn-selection"}},
+    {"urs-knn-insertion", kSampleKnn, false, false, false, sample_knn(Sampling::URS, KnnSort::Insertion), true,
+     {"urs-knn-insertion"}},
+    {"fps-knn-selection", kSampleKnn, false, false, false, sample_knn(Sampling::FPS, KnnSort::Selection), true,
+     {"fps-knn-selection"}},
+    {"fps-knn-insertion", kSampleKnn, false, false, false, sample_knn(Sampling::FPS, KnnSort::Insertion), true,
+     {"fps-knn-insertion"}},
+};
+
+}  // namespace
+
+const std::vector<StageCommandVariant>& grouper_stage_variants() { return kVariants; }
+
+}  // namespace hls4pc::stages

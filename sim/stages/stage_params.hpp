@@ -9,7 +9,7 @@
 
 #include "fixed/format.hpp"
 
-namespace hls4pc::app::stage {
+namespace hls4pc::stages {
 
 class StageParams {
 public:
@@ -38,6 +38,8 @@ public:
     void require_divides(const std::string& divisor_key, int divisor, const std::string& value_key, int value) const;
 
     const std::string& file() const { return file_; }
+    // Every key a kind asked for (given or not): what its descriptor must document.
+    const std::set<std::string>& keys_read() const { return read_; }
 
 private:
     const nlohmann::json* find(const std::string& key);
@@ -46,4 +48,4 @@ private:
     std::set<std::string> read_;
 };
 
-}  // namespace hls4pc::app::stage
+}  // namespace hls4pc::stages

@@ -1,0 +1,91 @@
+// ReLU (the library's Relu1D): kernels/relu.hpp, timing/relu.cpp, resources/relu.cpp,
+// docs/stages/relu.md.
+#include "kernels/relu.hpp"
+#include "stages/descriptor_support.hpp"
+
+namespace hls4pc::stages {
+namespace {
+
+class ReluKernel final : public functional::StageKernel {
+public:
+    explicit ReluKernel(const graph::StageNode& n) : cfg_(std::get<kernels::ReluConfig>(n.config)) {}
+    void run(const std::array<const kernels::Frame*, 2>& in, std::array<kernels::Frame, 2>& out,
+             functional::StageCounters& c) override {
+        kernels::ReluCounters r;
+        kernels::relu(cfg_, *in[0], out[0], &r);
+        c.add(r.overflows());
+    }
+
+private:
+    kernels::ReluConfig cfg_;
+};
+
+void relu_defines(hls::Defines& d, const graph::StageNode& s) {
+    const auto& c = std::get<kernels::ReluConfig>(s.config);
+    pixel_defines(d, s, c.channels, c.simd);
+    d.format("INPUT", c.input);
+    d.format("OUTPUT", c.output);
+}
+
+graph::StageNode relu_calibration(io::ConfigNode& p) {
+    kernels::ReluConfig c;
+    c.channels = calibration_int(p, "channels");
+    c.simd = calibration_int(p, "simd");
+    c.input = c.output = calibration_format(calibration_int(p, "bits", 8));
+    c.validate(p.file());
+    graph::StageNode n;
+    n.config = c;
+    return n;
+}
+
+StageOutputs run_relu(StageParams& p, const StagePaths& paths) {
+    const PixelStream shape = PixelStream::read(p);
+    kernels::ReluConfig cfg;
+    cfg.channels = shape.channels;
+    cfg.simd = shape.simd;
+    cfg.input = p.format("Input", kRndZero, kWrap);
+    cfg.output = p.format("Output", kRndZero, kWrap);
+    p.reject_unknown_keys();
+    shape.check(p);
+    cfg.validate();
+    StageOutputs r;
+    const Frame in = read_frames(paths.in, cfg.simd, cfg.input, shape.words_per_frame(), PixelStream::kFrame, &r.frames);
+    const Frame out = frame_by_frame(in, in.size() / r.frames, [&](const Frame& f) {
+        kernels::ReluCounters c;
+        Frame o = kernels::relu(cfg, f, &c);
+        accumulate(r.overflows, c.overflows());
+        return o;
+    });
+    r.out = kernels::pack(out, cfg.simd, cfg.output);
+    return r;
+}
+
+const std::vector<StageCommandVariant> kCommand = {
+    {"default", "ReLU with SIMD lanes", false, false, false, run_relu, true, {}},
+};
+
+}  // namespace
+}  // namespace hls4pc::stages
+
+template <>
+const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::kernels::ReluConfig>() {
+    using namespace hls4pc;
+    static const StageKindDescriptor d = stages::describe<stages::ReluKernel>(
+        {
+        "relu",
+        "ReLU with SIMD lanes: out = x < 0 ? 0 : Q_Out(x)",
+        "Relu1D",
+        "docs/stages/relu.md",
+        {"relu1d"},
+        {{"IFMChannels", "int", "", "values a pixel (ReluConfig::channels)"},
+         {"IFMDim", "int", "", "pixels a frame (the frame length; `stage` only)"},
+         {"SIMDWidth", "int", "", "lanes a word; divides IFMChannels"},
+         stages::format_param("Input", "", "the input lanes"),
+         stages::format_param("Output", "", "the output lanes")},
+        {{"in0", "SIMD lanes of Input a word, C/SIMD words a pixel"}},
+        {{"out0", "SIMD lanes of Output a word, same shape as in0"}},
+        {{"output", "values", "Q_Out(x) overflowed (x >= 0)"}}},
+        timing::make_relu_latency(), resources::make_relu_resources(), stages::relu_defines,
+        stages::relu_calibration, stages::kCommand);
+    return d;
+}

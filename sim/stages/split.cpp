@@ -1,0 +1,80 @@
+// Split (DuplicateStreams): timing/split.cpp, resources/split.cpp, docs/stages/split.md.
+#include "stages/descriptor_support.hpp"
+
+namespace hls4pc::stages {
+namespace {
+
+class SplitKernel final : public functional::StageKernel {
+public:
+    explicit SplitKernel(const graph::StageNode&) {}
+    void run(const std::array<const kernels::Frame*, 2>& in, std::array<kernels::Frame, 2>& out,
+             functional::StageCounters&) override {
+        out[0].assign(in[0]->begin(), in[0]->end());
+        out[1].assign(in[0]->begin(), in[0]->end());
+    }
+    void run_owned(std::array<kernels::Frame, 2>& in, std::array<kernels::Frame, 2>& out,
+                   functional::StageCounters&) override {
+        out[0].assign(in[0].begin(), in[0].end());
+        out[1].swap(in[0]);
+    }
+};
+
+void split_defines(hls::Defines& d, const graph::StageNode& s) {
+    const auto& c = std::get<graph::SplitConfig>(s.config);
+    d.add("CH", c.channels);
+    d.add("LANES", c.lanes);
+    d.add("PIXELS", s.pixels_in);
+    d.format("FORMAT", c.format);
+}
+
+graph::StageNode split_calibration(io::ConfigNode& p) {
+    graph::SplitConfig c;
+    c.channels = calibration_int(p, "channels");
+    c.lanes = calibration_int(p, "lanes");
+    c.format = calibration_format(calibration_int(p, "bits", 8));
+    if (c.channels % c.lanes) throw InputError(p.where("lanes") + ": lanes must divide channels");
+    graph::StageNode n;
+    n.config = c;
+    return n;
+}
+
+StageOutputs run_split(StageParams& p, const StagePaths& paths) {
+    const PixelStream shape = PixelStream::read(p);
+    const fx::Format format = p.format("Input", kRndZero, kWrap);
+    p.reject_unknown_keys();
+    shape.check(p);
+    StageOutputs r;
+    const Frame in = read_frames(paths.in, shape.simd, format, shape.words_per_frame(), PixelStream::kFrame, &r.frames);
+    r.out = kernels::pack(in, shape.simd, format);
+    r.out2 = r.out;
+    return r;
+}
+
+const std::vector<StageCommandVariant> kCommand = {
+    {"default", "one stream copied to two (--out and --out2)", false, false, true, run_split, true, {}},
+};
+
+}  // namespace
+}  // namespace hls4pc::stages
+
+template <>
+const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::graph::SplitConfig>() {
+    using namespace hls4pc;
+    static const StageKindDescriptor d = stages::describe<stages::SplitKernel>(
+        {
+        "split",
+        "one stream copied to two outputs (the points to the embedding and the grouper; a residual's bypass)",
+        "DuplicateStreams (FINN)",
+        "docs/stages/split.md",
+        {"duplicatestreams"},
+        {{"IFMChannels", "int", "", "values a pixel (SplitConfig::channels)"},
+         {"IFMDim", "int", "", "pixels a frame (`stage` only)"},
+         {"SIMDWidth", "int", "", "lanes a word (SplitConfig::lanes); divides IFMChannels"},
+         stages::format_param("Input", "", "the lanes (both outputs the same)")},
+        {{"in0", "lanes of the format a word, C/lanes words a pixel"}},
+        {{"out0", "the same words as in0"}, {"out1", "the same words as in0"}},
+        {}},
+        timing::make_split_latency(), resources::make_split_resources(), stages::split_defines,
+        stages::split_calibration, stages::kCommand);
+    return d;
+}
