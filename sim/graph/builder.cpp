@@ -6,18 +6,10 @@
 
 #include "fixed/quantize.hpp"
 #include "util/error.hpp"
-#include "util/splitmix.hpp"
 
 namespace hls4pc::graph {
 
 namespace {
-
-std::uint64_t fnv1a(const std::string& s) {
-    std::uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-    return h;
-}
-
 
 // A stream being built: where it comes from and what it carries.
 struct Stream {
@@ -418,38 +410,6 @@ Graph Builder::build() {
 const char* kind_name(const StageConfig& c) {
     static const char* names[] = {"split", "mvau", "relu", "maxpool", "add", "dwc", "grouper", "label_select"};
     return names[c.index()];
-}
-
-double Graph::macs_per_frame() const {
-    double m = 0;
-    for (const auto& s : stages) m += s.macs_per_frame;
-    return m;
-}
-
-int Graph::stage_index(const std::string& name) const {
-    for (std::size_t i = 0; i < stages.size(); ++i)
-        if (stages[i].name == name) return (int)i;
-    return -1;
-}
-
-int Graph::channel_index(const std::string& name) const {
-    for (std::size_t i = 0; i < channels.size(); ++i)
-        if (channels[i].name == name) return (int)i;
-    return -1;
-}
-
-WeightsProvider seeded_random_weights(std::uint64_t seed) {
-    return [seed](const std::string& layer, const kernels::MvauConfig& c) {
-        SplitMix64 rng{seed ^ fnv1a(layer)};
-        // Clamped to the weight format's range: a WRAP format would turn +1.0 into -1.0.
-        const double top = std::ldexp((double)((1LL << (c.weight.width - (c.weight.is_signed ? 1 : 0))) - 1),
-                                      -c.weight.frac_bits());
-        const double a = std::min(std::sqrt(3.0 / c.in_channels), top);
-        std::vector<double> w((std::size_t)c.in_channels * c.out_channels), b((std::size_t)c.out_channels);
-        for (auto& v : w) v = rng.uniform(-a, a);
-        for (auto& v : b) v = rng.uniform(-0.1, 0.1);
-        return std::make_shared<const kernels::MvauWeights>(kernels::mvau_quantize_weights(c, w, b));
-    };
 }
 
 Graph build_graph(const ModelSpec& model, const HwSpec& hw, const BuildOptions& options) {

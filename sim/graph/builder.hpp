@@ -5,23 +5,14 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
-#include <memory>
+#include <optional>
 #include <string>
 
 #include "graph/graph.hpp"
+#include "graph/random_weights.hpp"
 #include "io/weights_file.hpp"
 
 namespace hls4pc::graph {
-
-// The weights of one MVAU layer (folded BN included), in the layer's formats.
-using WeightsProvider =
-    std::function<std::shared_ptr<const kernels::MvauWeights>(const std::string& layer, const kernels::MvauConfig&)>;
-
-// Deterministic seeded random weights: uniform in +-sqrt(3/C_in) (unit-variance outputs for
-// unit-variance inputs), biases in +-0.1, quantized into the configured formats. The same
-// seed and layer name give the same weights on every machine.
-WeightsProvider seeded_random_weights(std::uint64_t seed);
 
 struct BuildOptions {
     // A trained model's weights file: its raws, weight/bias formats and (when present) the
