@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
     dse::SweepSetup setup;
     setup.hw = graph::load_hw_spec(graph::default_hw_path());
     setup.model = graph::load_model_spec(setup.hw.model);
-    setup.layers = dse::mvau_layer_names(setup.model);
+    setup.layers = graph::mvau_layer_names(setup.model);
     setup.resource_model = resources::load_resource_model(resources::default_resource_model_path());
     const auto devices = resources::load_devices(resources::default_devices_path());
     setup.device = resources::find_device(devices, setup.hw.device);

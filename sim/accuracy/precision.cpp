@@ -48,7 +48,7 @@ Calibration calibrate(const graph::ModelSpec& model, const io::WeightsFile& floa
     reference::FloatOptions fo;
     fo.lfsr = lfsr;
     const reference::FloatModel fm(model, floats, fo);
-    const auto names = reference::layer_names(model);
+    const auto names = graph::mvau_layer_names(model);
     Calibration c;
     c.max_input = 0;
     for (const auto& cloud : clouds) {
@@ -75,7 +75,7 @@ io::WeightsFile requantize(const graph::ModelSpec& model, const io::WeightsFile&
     w.geo = floats.geo;
     w.point_format = fmt(p.act_bits, pow2_int_bits(std::max(cal.max_input, 1e-6), p.act_bits));
     fx::Format in = *w.point_format;
-    for (const auto& name : reference::layer_names(model)) {
+    for (const auto& name : graph::mvau_layer_names(model)) {
         auto it = floats.layers.find(name);
         if (it == floats.layers.end() || it->second.weight_float.empty())
             throw InputError((floats.file.empty() ? std::string("weights") : floats.file) + ": layer '" + name +

@@ -35,7 +35,7 @@ int run_sweep_command(const SweepOptions& o) {
     dse::SweepSetup setup;
     setup.hw = p.hw;
     setup.model = p.model;
-    setup.layers = dse::mvau_layer_names(p.model);
+    setup.layers = graph::mvau_layer_names(p.model);
     const dse::ParameterSpace space = dse::make_space(o.grid, o.sets);
     space.validate(setup.hw, setup.layers);
     const dse::Shard shard = dse::parse_shard(o.shard);

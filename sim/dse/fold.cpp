@@ -41,20 +41,6 @@ std::vector<int> divisors(int n) {
     return d;
 }
 
-// The MVAU layer names of a model, in graph order (docs/model-config.md).
-std::vector<std::string> layer_names(const graph::ModelSpec& m) {
-    std::vector<std::string> v{"embed"};
-    for (const auto& st : m.stages) {
-        v.push_back(st.name + ".transfer");
-        for (int b = 0; b < st.pre_blocks; ++b)
-            for (const char* n : {".net1", ".net2"}) v.push_back(st.name + ".pre" + std::to_string(b) + n);
-        for (int b = 0; b < st.pos_blocks; ++b)
-            for (const char* n : {".net1", ".net2"}) v.push_back(st.name + ".pos" + std::to_string(b) + n);
-    }
-    for (std::size_t i = 0; i <= m.classifier.size(); ++i) v.push_back("fc" + std::to_string(i + 1));
-    return v;
-}
-
 // Per-resource weights of the comparison cost: sum_r w_r * x_r / budget_r.
 struct Weights {
     double w[5] = {1, 1, 1, 1, 1};
@@ -103,7 +89,7 @@ FoldProblem::FoldProblem(graph::ModelSpec model, graph::HwSpec base, resources::
         throw InputError(describe_bad_value("--max-util", std::to_string(max_util), "a fraction in (0, 1]"));
     budget_.max_util = max_util;
     budget_.limit = max_util * device_.capacity();
-    for (const auto& name : layer_names(model_)) {
+    for (const auto& name : graph::mvau_layer_names(model_)) {
         Layer l;
         l.name = name;
         layers_.push_back(std::move(l));

@@ -152,23 +152,6 @@ void apply_parsed(graph::HwSpec& hw, const Parsed& p, const std::string& path, c
 
 }  // namespace
 
-std::vector<std::string> mvau_layer_names(const graph::ModelSpec& model) {
-    std::vector<std::string> out{"embed"};
-    for (const auto& s : model.stages) {
-        out.push_back(s.name + ".transfer");
-        for (int b = 0; b < s.pre_blocks; ++b) {
-            out.push_back(s.name + ".pre" + std::to_string(b) + ".net1");
-            out.push_back(s.name + ".pre" + std::to_string(b) + ".net2");
-        }
-        for (int b = 0; b < s.pos_blocks; ++b) {
-            out.push_back(s.name + ".pos" + std::to_string(b) + ".net1");
-            out.push_back(s.name + ".pos" + std::to_string(b) + ".net2");
-        }
-    }
-    for (std::size_t i = 0; i <= model.classifier.size(); ++i) out.push_back("fc" + std::to_string(i + 1));
-    return out;
-}
-
 bool is_wildcard(const std::string& path) { return path.find('*') != std::string::npos; }
 
 std::vector<std::string> expand_path(const std::string& path, const std::vector<std::string>& layers) {

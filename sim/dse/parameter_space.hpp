@@ -28,9 +28,6 @@
 
 namespace hls4pc::dse {
 
-// The MVAU layer names of a model, in graph order (embed, s1.transfer, ..., fcN).
-std::vector<std::string> mvau_layer_names(const graph::ModelSpec& model);
-
 // True for a path with a `*` layer wildcard.
 bool is_wildcard(const std::string& path);
 

@@ -99,7 +99,7 @@ private:
     Stream mvau(const Stream& in_stream, const std::string& layer, int out_channels, kernels::MvauVariant variant,
                 const fx::Format& default_output);
     Stream relu(const Stream& s, const std::string& layer, const std::string& name);
-    Stream block(const Stream& in, const std::string& prefix, int width);
+    Stream block(const Stream& in, const ModelStageSpec& st, BlockPlace place, int b, int width);
     std::pair<Stream, Stream> grouper(const Stream& xyz, const Stream& features, const ModelStageSpec& st, int width);
 
     void finish_checks();
@@ -224,13 +224,14 @@ Stream Builder::relu(const Stream& s, const std::string& layer, const std::strin
 }
 
 // A residual block: net1 (conv-BN-ReLU), net2 (conv-BN), [+ bypass], ReLU.
-Stream Builder::block(const Stream& in, const std::string& prefix, int width) {
+Stream Builder::block(const Stream& in, const ModelStageSpec& st, BlockPlace place, int b, int width) {
+    const std::string prefix = block_name(st, place, b);
+    const std::string net1 = block_layer(st, place, b, 1), net2 = block_layer(st, place, b, 2);
     const int mid = (int)std::lround(width * m_.res_expansion);
     Stream x = in, bypass;
     if (skip_) std::tie(x, bypass) = split(in, prefix + ".split");
-    Stream y = relu(mvau(x, prefix + ".net1", mid, kernels::MvauVariant::Conv, h_.activation), prefix + ".net1",
-                    prefix + ".net1.relu");
-    y = mvau(y, prefix + ".net2", width, kernels::MvauVariant::Conv, h_.activation);
+    Stream y = relu(mvau(x, net1, mid, kernels::MvauVariant::Conv, h_.activation), net1, net1 + ".relu");
+    y = mvau(y, net2, width, kernels::MvauVariant::Conv, h_.activation);
     if (skip_) {
         kernels::AddConfig a;
         a.channels = width;
@@ -245,7 +246,7 @@ Stream Builder::block(const Stream& in, const std::string& prefix, int width) {
         consume(bypass, id, 1);
         y = Stream{id, 0, a.simd, a.output, width, y.pixels};
     }
-    return relu(y, prefix + ".net2", prefix + ".relu");
+    return relu(y, net2, prefix + ".relu");
 }
 
 std::pair<Stream, Stream> Builder::grouper(const Stream& xyz, const Stream& features, const ModelStageSpec& st,
@@ -348,15 +349,17 @@ Graph Builder::build() {
 
     Stream points{-1, 0, 3, point_, 3, (std::uint64_t)m_.points};
     auto [to_embed, xyz] = split(points, "points.split");
-    Stream feat = relu(mvau(to_embed, "embed", m_.embedding, kernels::MvauVariant::Conv, h_.activation), "embed",
-                       "embed.relu");
+    const std::string embed = embed_layer();
+    Stream feat =
+        relu(mvau(to_embed, embed, m_.embedding, kernels::MvauVariant::Conv, h_.activation), embed, embed + ".relu");
     int width = m_.embedding;
     for (const auto& st : m_.stages) {
         auto [new_xyz, grouped] = grouper(xyz, feat, st, width);
         const int out = width * st.expansion;
-        Stream x = relu(mvau(grouped, st.name + ".transfer", out, kernels::MvauVariant::Conv, h_.activation),
-                        st.name + ".transfer", st.name + ".transfer.relu");
-        for (int b = 0; b < st.pre_blocks; ++b) x = block(x, st.name + ".pre" + std::to_string(b), out);
+        const std::string transfer = transfer_layer(st);
+        Stream x = relu(mvau(grouped, transfer, out, kernels::MvauVariant::Conv, h_.activation), transfer,
+                        transfer + ".relu");
+        for (int b = 0; b < st.pre_blocks; ++b) x = block(x, st, BlockPlace::Pre, b, out);
         kernels::MaxPoolConfig p;
         p.channels = out;
         p.simd = x.lanes;
@@ -367,7 +370,7 @@ Graph Builder::build() {
         const int pid = add_stage(node(st.name + ".pool", st.name, p, 1, 1, x.pixels, x.pixels / p.window));
         consume(x, pid, 0);
         x = Stream{pid, 0, x.lanes, x.format, out, x.pixels / p.window};
-        for (int b = 0; b < st.pos_blocks; ++b) x = block(x, st.name + ".pos" + std::to_string(b), out);
+        for (int b = 0; b < st.pos_blocks; ++b) x = block(x, st, BlockPlace::Pos, b, out);
         feat = x;
         xyz = new_xyz;  // the last stage's new_xyz stays unconnected (discarded)
         width = out;
@@ -384,12 +387,12 @@ Graph Builder::build() {
         consume(feat, pid, 0);
         feat = Stream{pid, 0, feat.lanes, feat.format, width, 1};
     }
-    int fc = 1;
+    std::size_t fc = 1;
     for (int hsize : m_.classifier) {
-        const std::string layer = "fc" + std::to_string(fc++);
+        const std::string layer = fc_layer(fc++);
         feat = relu(mvau(feat, layer, hsize, kernels::MvauVariant::Fc, h_.activation), layer, layer + ".relu");
     }
-    const std::string last = "fc" + std::to_string(fc);
+    const std::string last = fc_layer(fc);
     Stream scores = mvau(feat, last, m_.classes, kernels::MvauVariant::Fc, h_.score);
     kernels::LabelSelectConfig ls;
     ls.num_classes = m_.classes;

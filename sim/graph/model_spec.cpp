@@ -28,6 +28,32 @@ double ModelSpec::macs_per_frame() const {
     return macs;
 }
 
+std::string embed_layer() { return "embed"; }
+
+std::string transfer_layer(const ModelStageSpec& st) { return st.name + ".transfer"; }
+
+std::string block_name(const ModelStageSpec& st, BlockPlace place, int b) {
+    return st.name + (place == BlockPlace::Pre ? ".pre" : ".pos") + std::to_string(b);
+}
+
+std::string block_layer(const ModelStageSpec& st, BlockPlace place, int b, int net) {
+    return block_name(st, place, b) + ".net" + std::to_string(net);
+}
+
+std::string fc_layer(std::size_t i) { return "fc" + std::to_string(i); }
+
+std::vector<std::string> mvau_layer_names(const ModelSpec& m) {
+    std::vector<std::string> v{embed_layer()};
+    for (const auto& st : m.stages) {
+        v.push_back(transfer_layer(st));
+        for (const BlockPlace place : {BlockPlace::Pre, BlockPlace::Pos})
+            for (int b = 0; b < (place == BlockPlace::Pre ? st.pre_blocks : st.pos_blocks); ++b)
+                for (int net : {1, 2}) v.push_back(block_layer(st, place, b, net));
+    }
+    for (std::size_t i = 1; i <= m.classifier.size() + 1; ++i) v.push_back(fc_layer(i));
+    return v;
+}
+
 ModelSpec load_model_spec(const std::string& path) {
     io::ConfigNode root = io::ConfigNode::load(path);
     ModelSpec m;

@@ -2,6 +2,7 @@
 // computes, independent of how the hardware folds it (hw_spec.hpp).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,22 @@ struct ModelSpec {
     // Multiply-accumulates a frame, counted as the paper counts them (one op a MAC).
     double macs_per_frame() const;
 };
+
+// ---- MVAU layer names (docs/model-config.md) -------------------------------------------
+// Composed here only: the builder's stages, the float reference, weights files, hw config
+// `layers:` entries, sweeps and fold all meet on these names.
+
+enum class BlockPlace { Pre, Pos };  // a stage's residual blocks before / after its neighbour max-pool
+
+std::string embed_layer();                                                    // "embed"
+std::string transfer_layer(const ModelStageSpec& st);                         // "s1.transfer"
+std::string block_name(const ModelStageSpec& st, BlockPlace place, int b);    // "s1.pre0", its stages' prefix
+std::string block_layer(const ModelStageSpec& st, BlockPlace place, int b, int net);  // "s1.pre0.net1" (net 1, 2)
+std::string fc_layer(std::size_t i);                                          // "fc1" (i from 1)
+
+// Every MVAU layer of a model in graph order: embed; per stage its transfer, then the net1
+// and net2 of its pre blocks and of its pos blocks; fc1 .. fcN (N = classifier widths + 1).
+std::vector<std::string> mvau_layer_names(const ModelSpec& m);
 
 // Reads and validates a model file (YAML or JSON). Errors name the file and field.
 ModelSpec load_model_spec(const std::string& path);

@@ -63,23 +63,6 @@ bool all_finite(const std::vector<float>& v) {
 
 }  // namespace
 
-std::vector<std::string> layer_names(const graph::ModelSpec& model) {
-    std::vector<std::string> names{"embed"};
-    for (const auto& st : model.stages) {
-        names.push_back(st.name + ".transfer");
-        for (int b = 0; b < st.pre_blocks; ++b) {
-            names.push_back(st.name + ".pre" + std::to_string(b) + ".net1");
-            names.push_back(st.name + ".pre" + std::to_string(b) + ".net2");
-        }
-        for (int b = 0; b < st.pos_blocks; ++b) {
-            names.push_back(st.name + ".pos" + std::to_string(b) + ".net1");
-            names.push_back(st.name + ".pos" + std::to_string(b) + ".net2");
-        }
-    }
-    for (std::size_t i = 0; i <= model.classifier.size(); ++i) names.push_back("fc" + std::to_string(i + 1));
-    return names;
-}
-
 struct FloatModel::Impl {
     graph::ModelSpec model;
     FloatOptions options;
@@ -157,7 +140,7 @@ struct FloatModel::Impl {
         check_model();
         options.lfsr.validate();
         anchor = model.normalization == "anchor";
-        embed = add_layer(w, "embed", model.embedding, 3);
+        embed = add_layer(w, graph::embed_layer(), model.embedding, 3);
         int width = model.embedding;
         int n = model.points;
         for (const auto& st : model.stages) {
@@ -170,21 +153,15 @@ struct FloatModel::Impl {
             if (mid < 1)
                 throw InputError("model '" + model.name + "': stage " + st.name + ": res_expansion " +
                                  std::to_string(model.res_expansion) + " gives no channels");
-            p.transfer = add_layer(w, st.name + ".transfer", p.W, 2 * p.D);
-            for (int b = 0; b < st.pre_blocks; ++b) {
-                const std::string pre = st.name + ".pre" + std::to_string(b);
+            p.transfer = add_layer(w, graph::transfer_layer(st), p.W, 2 * p.D);
+            auto add_block = [&](graph::BlockPlace place, int b) {
                 Block bl;
-                bl.net1 = add_layer(w, pre + ".net1", mid, p.W);
-                bl.net2 = add_layer(w, pre + ".net2", p.W, mid);
-                p.pre.push_back(bl);
-            }
-            for (int b = 0; b < st.pos_blocks; ++b) {
-                const std::string pos = st.name + ".pos" + std::to_string(b);
-                Block bl;
-                bl.net1 = add_layer(w, pos + ".net1", mid, p.W);
-                bl.net2 = add_layer(w, pos + ".net2", p.W, mid);
-                p.pos.push_back(bl);
-            }
+                bl.net1 = add_layer(w, graph::block_layer(st, place, b, 1), mid, p.W);
+                bl.net2 = add_layer(w, graph::block_layer(st, place, b, 2), p.W, mid);
+                return bl;
+            };
+            for (int b = 0; b < st.pre_blocks; ++b) p.pre.push_back(add_block(graph::BlockPlace::Pre, b));
+            for (int b = 0; b < st.pos_blocks; ++b) p.pos.push_back(add_block(graph::BlockPlace::Pos, b));
             if (anchor) {
                 const std::string where = "weights" + (w.file.empty() ? std::string() : " file " + w.file) +
                                           ": geo of stage '" + st.name + "'";
@@ -221,7 +198,7 @@ struct FloatModel::Impl {
         int in = width;
         for (std::size_t i = 0; i <= model.classifier.size(); ++i) {
             const int out = i < model.classifier.size() ? model.classifier[i] : model.classes;
-            fc.push_back(add_layer(w, "fc" + std::to_string(i + 1), out, in));
+            fc.push_back(add_layer(w, graph::fc_layer(i + 1), out, in));
             in = out;
         }
         // A layer of the file the model does not have: the file was made for another model.

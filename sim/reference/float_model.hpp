@@ -50,9 +50,6 @@ struct FloatOptions {
     kernels::LfsrConfig lfsr;
 };
 
-// The layer names of a model in network order (embed, <stage>.transfer, ..., fcN).
-std::vector<std::string> layer_names(const graph::ModelSpec& model);
-
 class FloatModel {
 public:
     // Uses weight_float/bias_float of every layer. Throws InputError naming the layer if one

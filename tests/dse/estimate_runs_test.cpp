@@ -49,7 +49,7 @@ TEST_CASE("dse: the run-length estimate equals the token-by-token reference on t
         const auto g = graph::build_graph(model, hw, b);
         check_equal(timing::estimate(g), timing::estimate_reference(g));
     }
-    const auto layers = dse::mvau_layer_names(model);
+    const auto layers = graph::mvau_layer_names(model);
     const auto space = dse::make_space("", {"knn.pes=1,3,16", "s1.*.pe=1,8", "s3.*.simd=2,16", "latency.maxpool.ii=fold,1",
                                             "latency.mvau.depth=0,40", "fifo.default_depth=auto,3"});
     for (std::size_t i = 0; i < space.size(); ++i) {

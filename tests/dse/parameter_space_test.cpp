@@ -119,13 +119,13 @@ TEST_CASE("dse: mvau_layer_names matches the builder's MVAU layers", "[dse]") {
         std::vector<std::string> from_graph;
         for (const auto& s : g.stages)
             if (s.kind() == "mvau") from_graph.push_back(s.layer);
-        CHECK(dse::mvau_layer_names(m) == from_graph);
+        CHECK(graph::mvau_layer_names(m) == from_graph);
     }
 }
 
 TEST_CASE("dse: wildcards expand to every layer or a prefix's layers", "[dse]") {
     testsupport::ScratchDir dir("dse-wildcards");
-    const auto layers = dse::mvau_layer_names(tiny_model(dir));
+    const auto layers = graph::mvau_layer_names(tiny_model(dir));
     CHECK(dse::expand_path("*.pe", layers).size() == layers.size());
     CHECK(dse::expand_path("s1.*.simd", layers) ==
           std::vector<std::string>{"s1.transfer.simd", "s1.pre0.net1.simd", "s1.pre0.net2.simd", "s1.pos0.net1.simd",
@@ -154,7 +154,7 @@ TEST_CASE("dse: wildcards expand to every layer or a prefix's layers", "[dse]") 
 
 TEST_CASE("dse: a wildcard applies before a concrete path, whatever the column order", "[dse]") {
     testsupport::ScratchDir dir("dse-specificity");
-    const auto layers = dse::mvau_layer_names(tiny_model(dir));
+    const auto layers = graph::mvau_layer_names(tiny_model(dir));
     const auto space = dse::make_space("", {"embed.pe=1", "s1.*.pe=8", "*.pe=4"});
     graph::HwSpec hw = tiny_hw(dir);
     space.apply_to(hw, 0, layers);
@@ -234,7 +234,7 @@ TEST_CASE("dse: a grid file of listed points crossed with set axes", "[dse]") {
 TEST_CASE("dse: validate catches a bad value or layer before a sweep", "[dse]") {
     testsupport::ScratchDir dir("dse-validate");
     const auto hw = tiny_hw(dir);
-    const auto layers = dse::mvau_layer_names(tiny_model(dir));
+    const auto layers = graph::mvau_layer_names(tiny_model(dir));
     CHECK(error_of([&] { dse::make_space("", {"*.pe=1,2", "knn.pes=1,4"}).validate(hw, layers); }).empty());
     CHECK_THAT(error_of([&] { dse::make_space("", {"embed.pe=1,x"}).validate(hw, layers); }),
                Contains("parameter 'embed.pe'") && Contains("got 'x'"));

@@ -21,7 +21,7 @@ dse::SweepSetup tiny_setup(const testsupport::ScratchDir& dir) {
     dse::SweepSetup s;
     s.hw = graph::load_hw_spec(testsupport::write_text(dir, "hw.yaml", testsupport::tiny_hw_yaml()));
     s.model = graph::load_model_spec(testsupport::write_text(dir, "model.yaml", testsupport::tiny_model_yaml()));
-    s.layers = dse::mvau_layer_names(s.model);
+    s.layers = graph::mvau_layer_names(s.model);
     s.resource_model = resources::load_resource_model(resources::default_resource_model_path());
     const auto devices = resources::load_devices(resources::default_devices_path());
     s.device = resources::find_device(devices, "zc706");
