@@ -13,6 +13,7 @@
 #include "app/command.hpp"
 #include "app/pipeline_options.hpp"
 #include "dse/fold.hpp"
+#include "report/resources_report.hpp"
 #include "resources/resources.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -41,10 +42,6 @@ std::string num(double v, int decimals = 0) {
 }
 
 std::string k(double v) { return v >= 10000 ? num(v / 1000, 1) + "k" : num(v); }
-
-nlohmann::json res_json(const resources::Resources& r) {
-    return {{"lut", r.lut}, {"ff", r.ff}, {"bram18", r.bram18}, {"lutram", r.lutram}, {"dsp", r.dsp}};
-}
 
 // The resources of one layer's stages in an evaluated folding: its MVAU, ReLU, max-pool and
 // the width converters in front of them.
@@ -167,16 +164,18 @@ int run_fold(const FoldCliOptions& o) {
         j["binding"] = r.binding;
         j["binding_detail"] = r.binding_detail;
         j["max_util"] = o.max_util;
-        j["device"] = {{"name", device.name}, {"part", device.part}, {"lut", device.lut}, {"ff", device.ff},
-                       {"bram18", device.bram18}, {"lutram", device.lutram}, {"dsp", device.dsp}};
-        j["budget"] = res_json(b);
-        j["resources"] = {{"total", res_json(t)}, {"utilisation", res_json(e.resources.utilisation)},
+        j["device"] = report::quantities_json(device.capacity());
+        j["device"]["name"] = device.name;
+        j["device"]["part"] = device.part;
+        j["budget"] = report::quantities_json(b);
+        j["resources"] = {{"total", report::quantities_json(t)},
+                          {"utilisation", report::quantities_json(e.resources.utilisation)},
                           {"fits_budget", e.fits}, {"cost", e.cost}};
         j["knn_pes"] = r.folding.knn_pes;
         j["layers"] = nlohmann::json::array();
         for (const auto& l : problem.layers()) {
             const auto& c = r.folding.layers.at(l.name);
-            auto lj = res_json(layer_total(l, e));
+            auto lj = report::quantities_json(layer_total(l, e));
             lj["name"] = l.name;
             lj["pe"] = c.pe;
             lj["simd"] = c.simd;

@@ -7,10 +7,13 @@ namespace hls4pc::report {
 
 using nlohmann::json;
 
-namespace {
-json five(const resources::Resources& r) {
-    return {{"lut", r.lut}, {"ff", r.ff}, {"bram18", r.bram18}, {"lutram", r.lutram}, {"dsp", r.dsp}};
+json quantities_json(const resources::Resources& r) {
+    json j = json::object();
+    for (std::size_t i = 0; i < resources::Resources::kCount; ++i) j[resources::Resources::kNames[i]] = r[i];
+    return j;
 }
+
+namespace {
 std::string k(double v) {
     char b[32];
     if (v >= 10000) std::snprintf(b, sizeof b, "%.1fk", v / 1000);
@@ -28,22 +31,22 @@ json resources_json(const ResourceReport& r) {
     const auto& e = r.estimate;
     json j;
     j["model_file"] = e.model_file;
-    j["total"] = five(e.total);
-    j["device"] = five(e.device.capacity());
+    j["total"] = quantities_json(e.total);
+    j["device"] = quantities_json(e.device.capacity());
     j["device"]["name"] = e.device.name;
     j["device"]["part"] = e.device.part;
-    j["utilisation"] = five(e.utilisation);
+    j["utilisation"] = quantities_json(e.utilisation);
     j["safe_fraction"] = e.safe_fraction;
     j["over"] = e.over;
     j["over_safe"] = e.over_safe;
     j["over_resources"] = e.over_resources;
     j["over_safe_resources"] = e.over_safe_resources;
-    j["stages_total"] = five(e.stages_total);
-    j["fifos_total"] = five(e.fifos_total);
-    j["shell"] = five(e.shell);
+    j["stages_total"] = quantities_json(e.stages_total);
+    j["fifos_total"] = quantities_json(e.fifos_total);
+    j["shell"] = quantities_json(e.shell);
     j["stages"] = json::array();
     for (const auto& s : e.stages) {
-        json x = five(s.res);
+        json x = quantities_json(s.res);
         x["name"] = s.name;
         x["kind"] = s.kind;
         x["notes"] = s.notes;
@@ -51,7 +54,7 @@ json resources_json(const ResourceReport& r) {
     }
     j["fifos"] = json::array();
     for (const auto& f : e.fifos) {
-        json x = five(f.res);
+        json x = quantities_json(f.res);
         x["name"] = f.name;
         x["width_bits"] = f.width_bits;
         x["depth"] = f.depth_words;

@@ -19,6 +19,9 @@ struct ResourceReport {
     std::map<std::string, double> published;
 };
 
+// {"lut": .., "ff": .., "bram18": .., "lutram": .., "dsp": ..}
+nlohmann::json quantities_json(const resources::Resources& r);
+
 // "resources": {total, device, utilisation, over, over_safe, stages[], fifos[], roofline, published}
 nlohmann::json resources_json(const ResourceReport& r);
 void print_resources(std::ostream& out, const ResourceReport& r, bool per_stage);

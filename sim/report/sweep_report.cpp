@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "report/resources_report.hpp"
 #include "report/svg_plot.hpp"
 #include "util/error.hpp"
 
@@ -77,8 +78,8 @@ void write_sweep_csv(std::ostream& out, const dse::ParameterSpace& space, std::s
             add(sig(r.samples_per_second, 10));
             add(std::to_string(r.latency_cycles));
             add(csv_field(r.bottleneck));
-            for (double v : {r.res.lut, r.res.ff, r.res.bram18, r.res.lutram, r.res.dsp}) add(amount(v));
-            for (double v : {r.util.lut, r.util.ff, r.util.bram18, r.util.lutram, r.util.dsp}) add(sig(v, 6));
+            for (auto f : resources::Resources::kFields) add(amount(r.res.*f));
+            for (auto f : resources::Resources::kFields) add(sig(r.util.*f, 6));
             add(yes_no(r.fits));
             add(yes_no(r.fits_safe));
         } else {
@@ -121,10 +122,8 @@ nlohmann::json sweep_json(const dse::ParameterSpace& space, std::size_t configs,
             o["samples_per_second"] = r.samples_per_second;
             o["latency_cycles"] = r.latency_cycles;
             o["bottleneck"] = r.bottleneck;
-            o["resources"] = {{"lut", r.res.lut}, {"ff", r.res.ff}, {"bram18", r.res.bram18},
-                              {"lutram", r.res.lutram}, {"dsp", r.res.dsp}};
-            o["utilisation"] = {{"lut", r.util.lut}, {"ff", r.util.ff}, {"bram18", r.util.bram18},
-                                {"lutram", r.util.lutram}, {"dsp", r.util.dsp}};
+            o["resources"] = quantities_json(r.res);
+            o["utilisation"] = quantities_json(r.util);
             o["fits"] = r.fits;
             o["fits_safe"] = r.fits_safe;
         }

@@ -9,22 +9,14 @@
 namespace hls4pc::resources {
 
 Resources& Resources::operator+=(const Resources& o) {
-    lut += o.lut;
-    ff += o.ff;
-    bram18 += o.bram18;
-    lutram += o.lutram;
-    dsp += o.dsp;
+    for (auto f : kFields) this->*f += o.*f;
     return *this;
 }
 
 Resources operator+(Resources a, const Resources& b) { return a += b; }
 
 Resources operator*(double k, Resources r) {
-    r.lut *= k;
-    r.ff *= k;
-    r.bram18 *= k;
-    r.lutram *= k;
-    r.dsp *= k;
+    for (auto f : Resources::kFields) r.*f *= k;
     return r;
 }
 

@@ -43,17 +43,11 @@ ResourceEstimate estimate_resources(const graph::Graph& g, const std::vector<std
     }
     e.shell = shell_resources(m);
     e.total = e.stages_total + e.fifos_total + e.shell;
-    e.utilisation = Resources{fraction(e.total.lut, d.lut), fraction(e.total.ff, d.ff),
-                              fraction(e.total.bram18, d.bram18), fraction(e.total.lutram, d.lutram),
-                              fraction(e.total.dsp, d.dsp)};
-    const std::pair<const char*, double> u[] = {{"lut", e.utilisation.lut},
-                                                {"ff", e.utilisation.ff},
-                                                {"bram18", e.utilisation.bram18},
-                                                {"lutram", e.utilisation.lutram},
-                                                {"dsp", e.utilisation.dsp}};
-    for (const auto& [name, f] : u) {
-        if (f > 1.0) e.over_resources.push_back(name);
-        if (f > m.safe_fraction) e.over_safe_resources.push_back(name);
+    const Resources capacity = d.capacity();
+    for (std::size_t i = 0; i < Resources::kCount; ++i) {
+        e.utilisation[i] = fraction(e.total[i], capacity[i]);
+        if (e.utilisation[i] > 1.0) e.over_resources.push_back(Resources::kNames[i]);
+        if (e.utilisation[i] > m.safe_fraction) e.over_safe_resources.push_back(Resources::kNames[i]);
     }
     e.over = !e.over_resources.empty();
     e.over_safe = !e.over_safe_resources.empty();

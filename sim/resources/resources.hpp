@@ -4,6 +4,8 @@
 // loaders require every field and reject unknown ones. docs/resources.md explains each model.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -16,6 +18,14 @@ namespace hls4pc::resources {
 // `bram18` in RAMB18 units: BRAM36 equivalents are bram18 / 2.
 struct Resources {
     double lut = 0, ff = 0, bram18 = 0, lutram = 0, dsp = 0;
+    // The five quantities in one order, for code that treats them alike (budgets,
+    // utilisation, over-budget lists): r[i] is the field kFields[i], named kNames[i].
+    static constexpr std::size_t kCount = 5;
+    static constexpr std::array<double Resources::*, kCount> kFields{&Resources::lut, &Resources::ff, &Resources::bram18,
+                                                                     &Resources::lutram, &Resources::dsp};
+    static constexpr std::array<const char*, kCount> kNames{"lut", "ff", "bram18", "lutram", "dsp"};
+    double operator[](std::size_t i) const { return this->*kFields[i]; }
+    double& operator[](std::size_t i) { return this->*kFields[i]; }
     Resources& operator+=(const Resources& o);
     double bram36() const { return bram18 / 2; }
 };
