@@ -100,7 +100,7 @@ int run_fold(const FoldCliOptions& o) {
         const auto& c = r.folding.layers.at(l.name);
         const auto res = layer_total(l, e);
         char line[256];
-        const int lanes = c.relu_simd > 0 ? c.relu_simd : c.pe;
+        const int lanes = c.relu_lanes();
         std::snprintf(line, sizeof line, "%-16s %4d %5d %5s  %-4s %-11s %10llu %10s %9s %8s %7s %5s\n", l.name.c_str(),
                       c.pe, c.simd, l.relu ? std::to_string(lanes).c_str() : "-", c.res_type.c_str(),
                       c.ram_style.c_str(), (unsigned long long)problem.mvau_cycles(l, c),
