@@ -29,7 +29,7 @@ void add_make_dataset_command(CLI::App& parent, CommandRun& run) {
         "make-dataset", "write a procedural 40-class point-cloud data set in the ModelNet40 HDF5 layout");
     cmd->add_option("--out", opts->out, "output directory (created; written atomically)")->required();
     cmd->add_option("--classes", opts->p.classes, "number of shape classes (the first N of the 40)")
-        ->check(CLI::Range(1, io::kProceduralClassCount))
+        ->check(CLI::Range(1, shapes::kProceduralClassCount))
         ->capture_default_str();
     cmd->add_option("--per-class", opts->p.per_class, "train clouds a class")->required()->check(CLI::Range(1, 100000));
     cmd->add_option("--test-per-class", opts->p.test_per_class, "test clouds a class (default: per-class / 4, rounded up)")

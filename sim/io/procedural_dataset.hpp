@@ -1,28 +1,21 @@
-// A procedural stand-in for ModelNet40 (docs/data.md): 40 geometric shape classes, points
-// sampled on their surfaces, a random anisotropic scale, a random rotation about the up
-// axis (y) with a small tilt, a little noise, then centred and scaled into the unit sphere
-// as ModelNet40 is. Written in exactly the modelnet40_ply_hdf5_2048 layout.
+// A procedural stand-in for ModelNet40 (docs/data.md): clouds of the procedural shape
+// classes (shapes/procedural_shapes.hpp) written in exactly the modelnet40_ply_hdf5_2048
+// layout.
 //
-// Deterministic: the same options give byte-identical files on every run and machine —
-// one integer RNG (splitmix64), own sin/cos, only +, -, *, /, sqrt in double (no FMA
-// contraction), HDF5 object timestamps off.
+// Deterministic: the same options give byte-identical files on every run and machine — each
+// cloud's seed follows from the options alone, the clouds are bit-identical everywhere
+// (shapes/), and HDF5 object timestamps are off.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "shapes/procedural_shapes.hpp"
+
 namespace hls4pc::io {
 
-inline constexpr int kProceduralClassCount = 40;
 inline constexpr int kMaxCloudsPerFile = 2048;  // as the original files
-
-// The 40 class names, label i = entry i (shape_names.txt).
-const std::vector<std::string>& procedural_class_names();
-
-// One cloud of class `label` in [0, 40): points*3 floats (x y z), centred, max norm 1.
-// `cloud_seed` fully determines it.
-std::vector<float> procedural_cloud(int label, int points, std::uint64_t cloud_seed);
 
 struct ProceduralOptions {
     int classes = 40;           // 1..40: the first `classes` shapes

@@ -80,10 +80,10 @@ TEST_CASE("make-dataset CLI: deterministic bytes, the ModelNet40 layout read bac
     CHECK(lines(d.path / "a" / "test_files.txt") == std::vector<std::string>{"ply_data_test0.h5"});
     const auto names = lines(d.path / "a" / "shape_names.txt");
     REQUIRE(names.size() == 5);
-    CHECK(names == std::vector<std::string>(hls4pc::io::procedural_class_names().begin(),
-                                            hls4pc::io::procedural_class_names().begin() + 5));
-    CHECK(std::set<std::string>(hls4pc::io::procedural_class_names().begin(),
-                                hls4pc::io::procedural_class_names().end())
+    CHECK(names == std::vector<std::string>(hls4pc::shapes::procedural_class_names().begin(),
+                                            hls4pc::shapes::procedural_class_names().begin() + 5));
+    CHECK(std::set<std::string>(hls4pc::shapes::procedural_class_names().begin(),
+                                hls4pc::shapes::procedural_class_names().end())
               .size() == 40);  // 40 distinct names
 
     // Read back: the directory gives the test split, the list files each split.
@@ -238,7 +238,7 @@ TEST_CASE("make-dataset CLI: the command in data/procedural40/README.md remakes 
 
     const auto test = hls4pc::io::load_dataset(bundled.string(), opts(1024, 40));
     CHECK(test.clouds.size() == 200);
-    CHECK(test.class_names == hls4pc::io::procedural_class_names());
+    CHECK(test.class_names == hls4pc::shapes::procedural_class_names());
     const auto train = hls4pc::io::load_dataset((bundled / "train_files.txt").string(), opts(512, 40));
     CHECK(train.clouds.size() == 480);
     std::uintmax_t total = 0;
