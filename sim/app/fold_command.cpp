@@ -13,6 +13,7 @@
 #include "app/command.hpp"
 #include "app/pipeline_options.hpp"
 #include "dse/fold.hpp"
+#include "report/resources_report.hpp"
 #include "resources/resources.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -41,10 +42,6 @@ std::string num(double v, int decimals = 0) {
 }
 
 std::string k(double v) { return v >= 10000 ? num(v / 1000, 1) + "k" : num(v); }
-
-nlohmann::json res_json(const resources::Resources& r) {
-    return {{"lut", r.lut}, {"ff", r.ff}, {"bram18", r.bram18}, {"lutram", r.lutram}, {"dsp", r.dsp}};
-}
 
 // The resources of one layer's stages in an evaluated folding: its MVAU, ReLU, max-pool and
 // the width converters in front of them.
@@ -103,7 +100,7 @@ int run_fold(const FoldCliOptions& o) {
         const auto& c = r.folding.layers.at(l.name);
         const auto res = layer_total(l, e);
         char line[256];
-        const int lanes = c.relu_simd > 0 ? c.relu_simd : c.pe;
+        const int lanes = c.relu_lanes();
         std::snprintf(line, sizeof line, "%-16s %4d %5d %5s  %-4s %-11s %10llu %10s %9s %8s %7s %5s\n", l.name.c_str(),
                       c.pe, c.simd, l.relu ? std::to_string(lanes).c_str() : "-", c.res_type.c_str(),
                       c.ram_style.c_str(), (unsigned long long)problem.mvau_cycles(l, c),
@@ -167,16 +164,18 @@ int run_fold(const FoldCliOptions& o) {
         j["binding"] = r.binding;
         j["binding_detail"] = r.binding_detail;
         j["max_util"] = o.max_util;
-        j["device"] = {{"name", device.name}, {"part", device.part}, {"lut", device.lut}, {"ff", device.ff},
-                       {"bram18", device.bram18}, {"lutram", device.lutram}, {"dsp", device.dsp}};
-        j["budget"] = res_json(b);
-        j["resources"] = {{"total", res_json(t)}, {"utilisation", res_json(e.resources.utilisation)},
+        j["device"] = report::quantities_json(device.capacity());
+        j["device"]["name"] = device.name;
+        j["device"]["part"] = device.part;
+        j["budget"] = report::quantities_json(b);
+        j["resources"] = {{"total", report::quantities_json(t)},
+                          {"utilisation", report::quantities_json(e.resources.utilisation)},
                           {"fits_budget", e.fits}, {"cost", e.cost}};
         j["knn_pes"] = r.folding.knn_pes;
         j["layers"] = nlohmann::json::array();
         for (const auto& l : problem.layers()) {
             const auto& c = r.folding.layers.at(l.name);
-            auto lj = res_json(layer_total(l, e));
+            auto lj = report::quantities_json(layer_total(l, e));
             lj["name"] = l.name;
             lj["pe"] = c.pe;
             lj["simd"] = c.simd;
