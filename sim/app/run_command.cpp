@@ -22,10 +22,10 @@
 #include "reference/float_model.hpp"
 #include "report/accuracy_report.hpp"
 #include "report/run_report.hpp"
-#include "report/vcd_writer.hpp"
 #include "systemc/fifo_sizing.hpp"
 #include "systemc/pipeline_sim.hpp"
 #include "timing/estimate.hpp"
+#include "trace/vcd_writer.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/progress_bar.hpp"
@@ -244,8 +244,8 @@ int run_pipeline(RunOptions o) {
         s.mode = "systemc";
         const std::vector<std::uint64_t> depths = systemc::resolve_depths(g);
         fifo_depths = depths;
-        std::unique_ptr<report::VcdWriter> vcd;
-        if (!o.vcd.empty()) vcd = std::make_unique<report::VcdWriter>((std::uint64_t)(1e6 / g.clock_mhz + 0.5));
+        std::unique_ptr<trace::VcdWriter> vcd;
+        if (!o.vcd.empty()) vcd = std::make_unique<trace::VcdWriter>((std::uint64_t)(1e6 / g.clock_mhz + 0.5));
         systemc::SimOptions so;
         so.frames = timed;
         so.clouds = &frames;

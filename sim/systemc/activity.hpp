@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <string>
 
-#include "report/vcd_writer.hpp"
 #include "systemc/sim_result.hpp"
+#include "trace/vcd_writer.hpp"
 
 namespace hls4pc::systemc {
 
@@ -36,7 +36,7 @@ public:
     std::uint64_t total(StageState s) const { return totals_[(int)s]; }
     std::uint64_t since() const { return since_; }
     const std::string& name() const { return name_; }
-    void trace(report::VcdWriter* vcd, int var) {
+    void trace(trace::VcdWriter* vcd, int var) {
         vcd_ = vcd;
         vcd_var_ = var;
     }
@@ -47,7 +47,7 @@ private:
     std::uint64_t since_ = 0;
     std::array<std::uint64_t, 5> totals_{};
     const FifoChannel* waiting_on_ = nullptr;
-    report::VcdWriter* vcd_ = nullptr;
+    trace::VcdWriter* vcd_ = nullptr;
     int vcd_var_ = -1;
 };
 

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "kernels/kernel_common.hpp"
-#include "report/vcd_writer.hpp"
 #include "systemc/activity.hpp"
+#include "trace/vcd_writer.hpp"
 
 namespace hls4pc::systemc {
 
@@ -43,7 +43,7 @@ public:
     std::uint64_t max_occupancy() const { return max_occupancy_; }
     std::uint64_t words_written() const { return words_written_; }
     int words_per_token() const { return words_per_token_; }
-    void trace(report::VcdWriter* vcd, int var) {
+    void trace(trace::VcdWriter* vcd, int var) {
         vcd_ = vcd;
         vcd_var_ = var;
     }
@@ -72,7 +72,7 @@ private:
     int writers_waiting_ = 0, readers_waiting_ = 0;
     std::uint64_t occupancy_ = 0, max_occupancy_ = 0, words_written_ = 0;
     sc_core::sc_event written_, read_;
-    report::VcdWriter* vcd_ = nullptr;
+    trace::VcdWriter* vcd_ = nullptr;
     int vcd_var_ = -1;
     std::vector<kernels::Frame>* tap_ = nullptr;
     std::uint64_t tap_frames_kept_ = 0;

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "graph/graph.hpp"
-#include "report/vcd_writer.hpp"
 #include "systemc/sim_result.hpp"
+#include "trace/vcd_writer.hpp"
 
 namespace hls4pc::systemc {
 
@@ -17,7 +17,7 @@ struct SimOptions {
     // Clouds (N*3 point raws each, at least `frames`); nullptr = timing only: tokens carry
     // no values and no kernel runs (the latency models do not depend on the data).
     const std::vector<kernels::Frame>* clouds = nullptr;
-    report::VcdWriter* vcd = nullptr;  // FIFO occupancy and stage states
+    trace::VcdWriter* vcd = nullptr;  // FIFO occupancy and stage states
     std::uint64_t capture_frames = 0;  // keep every channel's values of the first N frames
     std::uint64_t max_cycles = 0;      // 0 = until done or stuck
 };

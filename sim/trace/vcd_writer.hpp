@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace hls4pc::report {
+namespace hls4pc::trace {
 
 class VcdWriter {
 public:
@@ -37,4 +37,4 @@ private:
     std::vector<Change> changes_;
 };
 
-}  // namespace hls4pc::report
+}  // namespace hls4pc::trace

@@ -1,4 +1,4 @@
-#include "report/vcd_writer.hpp"
+#include "trace/vcd_writer.hpp"
 
 #include <map>
 #include <sstream>
@@ -6,7 +6,7 @@
 
 #include "util/atomic_file.hpp"
 
-namespace hls4pc::report {
+namespace hls4pc::trace {
 
 namespace {
 std::string vcd_id(std::size_t n) {  // printable ASCII 33..126, shortest first
@@ -77,4 +77,4 @@ void VcdWriter::write(const std::string& path) const {
     write_file_atomically(path, [this](std::ostream& o) { o << text(); });
 }
 
-}  // namespace hls4pc::report
+}  // namespace hls4pc::trace
