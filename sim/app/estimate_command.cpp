@@ -12,7 +12,7 @@ namespace hls4pc::app {
 
 namespace {
 struct EstimateOptions {
-    PipelineOptions pipeline;
+    session::PipelineOptions pipeline;
     std::string report;
     bool per_stage = false;
 };
@@ -26,9 +26,9 @@ void add_estimate_command(CLI::App& parent, CommandRun& run) {
     cmd->add_flag("--resources-per-stage", o->per_stage, "print every stage's resources");
     cmd->callback([o, &run] {
         run = [o] {
-            const graph::Graph g = build_pipeline(o->pipeline);
+            const graph::Graph g = session::build_pipeline(o->pipeline);
             const timing::Estimate e = timing::estimate(g);
-            const auto res = resource_report(o->pipeline, g, e.fifo_depths, e.samples_per_second());
+            const auto res = session::resource_report(o->pipeline, g, e.fifo_depths, e.samples_per_second());
             if (!o->report.empty())
                 write_file_atomically(o->report, [&](std::ostream& f) {
                     auto j = report::estimate_json(e, g);

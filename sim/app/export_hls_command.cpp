@@ -14,16 +14,16 @@ namespace hls4pc::app {
 
 namespace {
 struct ExportOptions {
-    PipelineOptions pipeline;
+    session::PipelineOptions pipeline;
     std::string out;
 };
 
 int run_export(const ExportOptions& o) {
-    Pipeline p = load_pipeline(o.pipeline);
-    if (!use_bundled_weights(p) && !p.weights)
+    session::Pipeline p = session::load_pipeline(o.pipeline);
+    if (!session::use_bundled_weights(p) && !p.weights)
         spdlog::warn("no --weights: exporting seeded random weights (seed {})", o.pipeline.weight_seed);
     StagedDirectory out(o.out, hls::kExportManifest, "--out");
-    const graph::Graph g = build_graph(p, o.pipeline);
+    const graph::Graph g = session::build_graph(p, o.pipeline);
     const timing::Estimate e = timing::estimate(g);
     hls::write_hls_export(out, g, e);
     out.commit();

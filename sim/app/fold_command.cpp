@@ -24,7 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct FoldCliOptions {
-    PipelineOptions pipeline;
+    session::PipelineOptions pipeline;
     double target_sps = 0;
     std::string device;
     double max_util = 0.8;
@@ -62,7 +62,7 @@ resources::Resources layer_total(const dse::FoldProblem::Layer& l, const dse::Fo
 }
 
 int run_fold(const FoldCliOptions& o) {
-    const Pipeline pl = load_pipeline(o.pipeline);
+    const session::Pipeline pl = session::load_pipeline(o.pipeline);
     auto model = resources::load_resource_model(o.pipeline.resource_model.empty()
                                                     ? resources::default_resource_model_path()
                                                     : o.pipeline.resource_model);

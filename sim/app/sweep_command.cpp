@@ -18,7 +18,7 @@ namespace hls4pc::app {
 
 namespace {
 struct SweepOptions {
-    PipelineOptions pipeline;
+    session::PipelineOptions pipeline;
     std::vector<std::string> sets;
     std::string grid;
     bool timed = false;
@@ -31,7 +31,7 @@ int run_sweep_command(const SweepOptions& o) {
     if (o.sets.empty() && o.grid.empty())
         throw InputError("sweep: nothing to sweep; give --set PATH=V1,V2,... (repeatable) and/or --grid FILE.yaml");
     if (o.timed && o.frames < 1) throw_bad_value("--frames", std::to_string(o.frames), "at least 1");
-    const Pipeline p = load_pipeline(o.pipeline);
+    const session::Pipeline p = session::load_pipeline(o.pipeline);
     dse::SweepSetup setup;
     setup.hw = p.hw;
     setup.model = p.model;

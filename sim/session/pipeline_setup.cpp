@@ -1,0 +1,61 @@
+#include "session/pipeline_setup.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+
+#include "resources/resource_estimate.hpp"
+#include "resources/resources.hpp"
+
+namespace hls4pc::session {
+
+Pipeline load_pipeline(const PipelineOptions& o) {
+    Pipeline p;
+    p.hw = graph::load_hw_spec(o.hw.empty() ? graph::default_hw_path() : o.hw);
+    p.model = graph::load_model_spec(o.model.empty() ? p.hw.model : o.model);
+    if (o.skip_connections) p.model.skip_connections = true;
+    if (!o.weights.empty()) {
+        p.weights = io::load_weights_file(o.weights);
+        if (p.weights->model != p.model.name)
+            spdlog::warn("{}: made for model '{}', running model '{}'", o.weights, p.weights->model, p.model.name);
+    }
+    return p;
+}
+
+std::string bundled_path(const std::string& relative) { return std::string(HLS4PC_SOURCE_DIR) + "/" + relative; }
+
+bool use_bundled_weights(Pipeline& p) {
+    const std::string file = bundled_path("data/procedural40/pointmlp_lite_w8a8.h5");
+    if (p.weights || p.model.name != "pointmlp-lite" || !std::filesystem::exists(file)) return false;
+    p.weights = io::load_weights_file(file);
+    spdlog::info("weights: the bundled ones trained on data/procedural40 ({}); --weights for others", file);
+    return true;
+}
+
+graph::Graph build_graph(const Pipeline& p, const PipelineOptions& o, const io::WeightsFile* override_weights) {
+    graph::BuildOptions b;
+    b.seed = o.weight_seed;
+    b.weights_file = override_weights ? override_weights : p.weights ? &*p.weights : nullptr;
+    graph::Graph g = graph::build_graph(p.model, p.hw, b);
+    spdlog::info("{} ({}) on {} ({}): {} stages, {} FIFOs, weights {}", p.model.name, p.model.file, p.hw.name,
+                 p.hw.file, g.stages.size(), g.channels.size(), g.weights_source);
+    return g;
+}
+
+graph::Graph build_pipeline(const PipelineOptions& o) { return build_graph(load_pipeline(o), o); }
+
+report::ResourceReport resource_report(const PipelineOptions& o, const graph::Graph& g,
+                                       const std::vector<std::uint64_t>& fifo_depths, double samples_per_second) {
+    const auto model = resources::load_resource_model(o.resource_model.empty() ? resources::default_resource_model_path()
+                                                                                : o.resource_model);
+    const auto devices = resources::load_devices(o.devices.empty() ? resources::default_devices_path() : o.devices);
+    const auto& device = resources::find_device(devices, g.device);
+    report::ResourceReport r;
+    r.estimate = resources::estimate_resources(g, fifo_depths, model, device);
+    r.roofline = resources::roofline(g, device, model, g.clock_mhz);
+    r.samples_per_second = samples_per_second;
+    r.published = g.published;
+    return r;
+}
+
+}  // namespace hls4pc::session

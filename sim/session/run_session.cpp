@@ -1,0 +1,250 @@
+#include "session/run_session.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <filesystem>
+#include <stdexcept>
+
+#include "accuracy/precision.hpp"
+#include "functional/functional_run.hpp"
+#include "io/dataset.hpp"
+#include "io/synthetic_clouds.hpp"
+#include "reference/float_model.hpp"
+#include "systemc/fifo_sizing.hpp"
+#include "systemc/pipeline_sim.hpp"
+#include "timing/estimate.hpp"
+#include "util/error.hpp"
+#include "util/progress_bar.hpp"
+
+namespace hls4pc::session {
+
+namespace {
+
+// The bundled default: the procedural data set and the weights trained on it, for the
+// default model.
+void apply_defaults(RunOptions& o) {
+    if (!o.data.empty() || o.synthetic) return;
+    if (!std::filesystem::exists(bundled_path("data/procedural40/test_files.txt"))) return;
+    o.data = bundled_path("data/procedural40");
+    spdlog::info("data: the bundled procedural data set ({}); --synthetic for synthetic clouds", o.data);
+}
+
+accuracy::LabelledClouds load_data(const RunOptions& o, const Pipeline& p) {
+    accuracy::LabelledClouds d;
+    if (o.data.empty()) {
+        // Synthetic clouds: quantized like any data before they enter the pipeline; no labels.
+        d.clouds = io::synthetic_float_clouds(o.frames, p.model.points, o.data_seed);
+        return d;
+    }
+    io::DatasetOptions dopt;
+    dopt.points = p.model.points;
+    dopt.selection = o.selection;
+    dopt.seed = o.subsample_seed;
+    dopt.limit = o.limit;
+    dopt.classes = p.model.classes;
+    io::Dataset ds = io::load_dataset(o.data, dopt);
+    d.clouds = std::move(ds.clouds);
+    d.labels = std::move(ds.labels);
+    d.class_names = std::move(ds.class_names);
+    d.class_names.resize((std::size_t)p.model.classes);
+    return d;
+}
+
+std::string data_description(const RunOptions& o, const accuracy::LabelledClouds& d) {
+    if (o.data.empty())
+        return "synthetic: " + std::to_string(d.clouds.size()) + " clouds uniform in the unit ball (seed " +
+               std::to_string(o.data_seed) + ")";
+    return std::to_string(d.clouds.size()) + " clouds from " + o.data + " (" + o.selection + " points)";
+}
+
+bool has_float_weights(const io::WeightsFile& w) {
+    for (const auto& [name, l] : w.layers)
+        if (l.weight_float.empty()) return false;
+    return !w.layers.empty();
+}
+
+// The float weights the reference runs: the file's float originals, else the graph's own
+// weights dequantized.
+io::WeightsFile reference_weights(const Pipeline& p, const graph::Graph* g) {
+    if (p.weights && has_float_weights(*p.weights)) return *p.weights;
+    if (!g) throw InputError("--float needs a weights file with float weights (weight_float)");
+    return accuracy::dequantized_weights(*g);
+}
+
+// The first clouds, which calibrate a re-quantization.
+std::vector<std::vector<float>> calibration_clouds(const accuracy::LabelledClouds& d) {
+    return {d.clouds.begin(), d.clouds.begin() + std::min<std::size_t>(16, d.clouds.size())};
+}
+
+FloatReferenceRun run_float_only(const RunOptions& o, const Pipeline& p, const accuracy::LabelledClouds& d) {
+    const io::WeightsFile w = reference_weights(p, nullptr);
+    reference::FloatOptions fo;
+    fo.lfsr = p.hw.lfsr;
+    const reference::FloatModel fm(p.model, w, fo);
+    FloatReferenceRun f;
+    f.model = p.model.name;
+    f.weights = w.file.empty() ? w.source : w.file;
+    f.data_source = data_description(o, d);
+    f.labels = d.labels;
+    ProgressBar bar("float reference", d.clouds.size());
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t i = 0; i < d.clouds.size(); ++i) {
+        f.predicted.push_back(fm.run(d.clouds[i]).predicted);
+        bar.update(i + 1);
+    }
+    bar.finish();
+    f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!d.labels.empty()) f.metrics = accuracy::classification_metrics(d.labels, f.predicted, d.class_names);
+    return f;
+}
+
+std::vector<report::SweepRow> run_sweep(const RunOptions& o, const Pipeline& p, const accuracy::LabelledClouds& d,
+                                        const io::WeightsFile& floats, const accuracy::Evaluation& base) {
+    const auto precisions = accuracy::parse_precision_list(o.precision_sweep, "--sweep-precision");
+    const auto cal = accuracy::calibrate(p.model, floats, calibration_clouds(d), p.hw.lfsr);
+    std::vector<report::SweepRow> rows;
+    for (const auto& pr : precisions) {
+        const io::WeightsFile wq = accuracy::requantize(p.model, floats, pr, cal);
+        const graph::Graph g = build_graph(p, o.pipeline, &wq);
+        accuracy::EvaluationOptions eo;
+        eo.threads = o.threads;
+        eo.with_float = false;
+        const auto e = accuracy::evaluate(g, p.model, wq, d, eo);
+        report::SweepRow r;
+        r.precision = pr.label();
+        r.weight_bits = pr.weight_bits;
+        r.act_bits = pr.act_bits;
+        r.model_kib = accuracy::model_bits(wq) / 8 / 1024;
+        r.oa = e.fixed_metrics.oa();
+        r.ma = e.fixed_metrics.ma();
+        std::size_t agree = 0;
+        for (std::size_t i = 0; i < e.fixed_predicted.size() && i < base.float_predicted.size(); ++i)
+            agree += e.fixed_predicted[i] == base.float_predicted[i];
+        r.agreement = e.fixed_predicted.empty() ? 0 : (double)agree / (double)e.fixed_predicted.size();
+        spdlog::info("precision {}: OA {:.2f}%", r.precision, 100 * r.oa);
+        rows.push_back(r);
+    }
+    return rows;
+}
+
+// The SystemC run of the timed frames into `result` (summary.sim, streams, vcd); returns
+// the FIFO depths it ran with.
+std::vector<std::uint64_t> simulate_frames(const RunOptions& o, const graph::Graph& g,
+                                           const std::vector<kernels::Frame>& frames,
+                                           const accuracy::Evaluation* evaluation, RunResult& result) {
+    report::RunSummary& s = result.summary;
+    s.mode = "systemc";
+    const std::vector<std::uint64_t> depths = systemc::resolve_depths(g);
+    if (o.vcd) result.vcd = std::make_unique<trace::VcdWriter>((std::uint64_t)(1e6 / g.clock_mhz + 0.5));
+    systemc::SimOptions so;
+    so.frames = frames.size();
+    so.clouds = &frames;
+    so.vcd = result.vcd.get();
+    so.capture_frames = o.capture_streams ? frames.size() : 0;
+    so.max_cycles = o.max_cycles ? o.max_cycles
+                                 : 20 * (s.estimate.latency_cycles + frames.size() * s.estimate.cycles_per_frame) +
+                                       1000000;
+    spdlog::info("simulating {} frames in SystemC", frames.size());
+    systemc::SimResult r = systemc::simulate(g, depths, so);
+    if (!r.completed) throw InputError(r.diagnosis);
+    if (evaluation)
+        for (std::size_t f = 0; f < frames.size(); ++f)
+            if (r.frames[f].scores != evaluation->fixed[f].scores)
+                throw std::logic_error("frame " + std::to_string(f) +
+                                       ": the SystemC run and the functional path disagree (a simulator bug)");
+    s.fifo_sizing = "auto depths: occupancy reached in a 2-frame timing-only run with those FIFOs unbounded.";
+    if (o.fifo_search) {
+        std::optional<ProgressBar> bar;
+        const auto search = systemc::search_min_depths(g, depths, 3, [&](std::size_t done, std::size_t n) {
+            if (!bar) bar.emplace("sizing FIFOs", n, "FIFOs");
+            bar->update(done);
+        });
+        for (std::size_t i = 0; i < r.fifos.size(); ++i) r.fifos[i].min_depth = search.min_depth[i];
+        s.fifo_sizing += " min depth: " + search.method + ".";
+    } else {
+        s.fifo_sizing += " min depth: not searched (--no-fifo-search).";
+    }
+    result.streams = std::move(r.captured_streams);
+    s.sim = std::move(r);
+    return depths;
+}
+
+}  // namespace
+
+RunResult run_session(RunOptions o) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (o.frames < 1) throw_bad_value("--frames", std::to_string(o.frames), "at least 1");
+    if (o.selection != "first" && o.selection != "random")
+        throw_bad_value("--selection", o.selection, "first or random");
+    Pipeline p = load_pipeline(o.pipeline);
+    apply_defaults(o);
+    if (o.data == bundled_path("data/procedural40")) use_bundled_weights(p);
+    const accuracy::LabelledClouds d = load_data(o, p);
+    RunResult result;
+    if (o.float_only) {
+        result.float_reference = run_float_only(o, p, d);
+        return result;
+    }
+
+    // --precision: the float originals re-quantized (calibrated on the first clouds).
+    std::optional<io::WeightsFile> requantized;
+    if (!o.precision.empty()) {
+        const auto pr = accuracy::parse_precision(o.precision, "--precision");
+        if (!p.weights || !has_float_weights(*p.weights))
+            throw InputError("--precision " + o.precision + ": needs --weights with float weights (weight_float)");
+        requantized =
+            accuracy::requantize(p.model, *p.weights, pr, accuracy::calibrate(p.model, *p.weights, calibration_clouds(d), p.hw.lfsr));
+    }
+    result.graph = std::make_unique<const graph::Graph>(build_graph(p, o.pipeline, requantized ? &*requantized : nullptr));
+    const graph::Graph& g = *result.graph;
+    report::RunSummary& s = result.summary;
+    s.graph = &g;
+    s.estimate = timing::estimate(g);
+    s.data_source = data_description(o, d);
+    s.labels.assign(d.labels.begin(), d.labels.end());
+
+    // Accuracy: every cloud through the functional path, the float reference beside it.
+    const bool accuracy_run = !o.data.empty();
+    if (accuracy_run) {
+        const io::WeightsFile floats = requantized ? *requantized : reference_weights(p, &g);
+        accuracy::EvaluationOptions eo;
+        eo.threads = o.threads;
+        // --functional is the fast bit-exact path: the float reference (as costly as the
+        // fixed-point run) only on request there.
+        eo.with_float = o.functional ? o.with_float && !o.no_float : !o.no_float;
+        eo.compare_frames = o.compare_frames;
+        eo.lfsr = p.hw.lfsr;
+        result.evaluation = std::make_unique<const accuracy::Evaluation>(accuracy::evaluate(g, p.model, floats, d, eo));
+        s.evaluation = result.evaluation.get();
+    }
+    const std::size_t timed = std::min<std::size_t>(o.frames, d.clouds.size());
+    const std::vector<std::vector<float>> timed_clouds(d.clouds.begin(), d.clouds.begin() + timed);
+    std::uint64_t ignored = 0;
+    const auto frames = accuracy::quantize_clouds(timed_clouds, g.point_format, &ignored);
+    std::vector<std::uint64_t> fifo_depths = s.estimate.fifo_depths;
+    if (o.functional) {
+        s.mode = "functional";
+        s.functional = accuracy_run ? result.evaluation->fixed : functional::run_functional(g, frames, o.threads);
+        if (o.capture_streams) {
+            result.streams.resize(frames.size());
+            functional::FunctionalPipeline pipeline(g);
+            for (std::size_t f = 0; f < frames.size(); ++f) pipeline.run_frame(frames[f], &result.streams[f]);
+        }
+        s.fifo_sizing = "no FIFOs in a functional run";
+    } else {
+        fifo_depths = simulate_frames(o, g, frames, result.evaluation.get(), result);
+    }
+    if (!o.precision_sweep.empty()) {
+        if (!accuracy_run) throw InputError("--sweep-precision needs --data (a labelled data set)");
+        if (!p.weights || !has_float_weights(*p.weights))
+            throw InputError("--sweep-precision needs --weights with float weights (weight_float)");
+        result.precision_sweep = run_sweep(o, p, d, *p.weights, *result.evaluation);
+    }
+    const double sps = s.sim ? g.clock_mhz * 1e6 / s.sim->cycles_per_frame() : s.estimate.samples_per_second();
+    result.resources = resource_report(o.pipeline, g, fifo_depths, sps);
+    s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return result;
+}
+
+}  // namespace hls4pc::session

@@ -1,0 +1,78 @@
+// `run` as a library call: the accelerator on a data set or synthetic clouds — accuracy of
+// the fixed-point pipeline against the float reference (all clouds, functional path, all
+// cores), SystemC timing and bits of the first frames (or the functional path alone), the
+// resource estimate, and optionally a precision sweep (docs/pipeline.md, docs/accuracy.md).
+// Options in, results out: nothing is printed or written here (spdlog logs, and the
+// accuracy runs' progress bars on a terminal's stderr); `hls4pc-sim run` parses its
+// command line into RunOptions and writes what RunResult holds (app/run_command.cpp).
+// Errors in the options or inputs are InputError, naming the `run` option they come from.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "accuracy/evaluation.hpp"
+#include "accuracy/metrics.hpp"
+#include "graph/graph.hpp"
+#include "kernels/kernel_common.hpp"
+#include "report/accuracy_report.hpp"
+#include "report/resources_report.hpp"
+#include "report/run_report.hpp"
+#include "session/pipeline_setup.hpp"
+#include "trace/vcd_writer.hpp"
+
+namespace hls4pc::session {
+
+struct RunOptions {
+    PipelineOptions pipeline;
+    std::uint64_t frames = 3;  // clouds simulated in SystemC, back to back (the first of the data)
+    std::string data;          // HDF5 data (docs/data.md); "" = the bundled data/procedural40
+    bool synthetic = false;    // synthetic clouds instead of a data set (no labels)
+    std::uint64_t data_seed = 7;     // of the synthetic clouds
+    std::size_t limit = 0;           // only the first N clouds of the data set (0: all)
+    std::string selection = "first";  // points of a cloud: "first" or "random" (a seeded subsample)
+    std::uint64_t subsample_seed = 0;
+    bool functional = false;  // bit-exact outputs only, no SystemC timing
+    int threads = (int)std::max(1u, std::thread::hardware_concurrency());  // of the accuracy run
+    bool capture_streams = false;  // keep every stream of the timed frames (RunResult::streams)
+    bool vcd = false;              // trace FIFO occupancy and stage states (RunResult::vcd)
+    bool fifo_search = true;       // search each FIFO's smallest depth (SystemC runs)
+    std::uint64_t max_cycles = 0;  // stop the simulation there (0: automatic)
+    std::string precision;         // "W/A": the float weights re-quantized ("" = as given)
+    std::string precision_sweep;   // a list of W/A, each run over the data ("" = no sweep)
+    bool float_only = false;       // the float reference alone
+    bool no_float = false;         // no float reference beside the fixed-point run
+    bool with_float = false;       // functional runs: the float reference beside them too
+    std::size_t compare_frames = 4;  // frames for the per-layer fixed-vs-float errors
+};
+
+// RunOptions::float_only: the float reference alone, no fixed-point pipeline.
+struct FloatReferenceRun {
+    std::string model, weights, data_source;
+    std::vector<std::int64_t> predicted;
+    std::vector<int> labels;  // the data's, when it has them
+    std::optional<accuracy::ClassificationMetrics> metrics;  // when labelled
+    double seconds = 0;
+};
+
+struct RunResult {
+    std::optional<FloatReferenceRun> float_reference;  // set: a float-only run, nothing below is
+
+    // Held by pointer so that `summary`, which points at them, stays valid when the result moves.
+    std::unique_ptr<const graph::Graph> graph;
+    std::unique_ptr<const accuracy::Evaluation> evaluation;  // accuracy runs (a data set), else null
+    report::RunSummary summary;                 // the timing and bits (its mode: "systemc" or "functional")
+    report::ResourceReport resources;           // at the run's FIFO depths and throughput
+    std::vector<report::SweepRow> precision_sweep;
+    std::vector<std::vector<kernels::Frame>> streams;  // capture_streams: [frame][channel] of the timed frames
+    std::unique_ptr<trace::VcdWriter> vcd;             // the `vcd` option: the SystemC run's trace
+};
+
+RunResult run_session(RunOptions options);
+
+}  // namespace hls4pc::session
