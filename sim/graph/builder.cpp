@@ -301,7 +301,7 @@ void Builder::finish_checks() {
     for (const auto& [key, l] : h_.latency) {
         bool found = false;
         for (const auto& s : g_.stages) found = found || s.name == key || s.kind() == key;
-        if (!found && key != "source")
+        if (!found)
             throw InputError(h_.file + ": field 'latency." + key + "': neither a stage of the graph nor a stage kind");
     }
     for (auto& c : g_.channels) {

@@ -135,6 +135,13 @@ void read_into(const std::string& path, HwSpec& h, int depth) {
     }
     if (auto lat = root.optional_child("latency")) {
         for (const auto& k : lat->keys()) {
+            // The source is no HLS loop a synthesis report could time: it models the input
+            // DMA, one point word a cycle; accepting an override would silently ignore it.
+            if (k == "source")
+                lat->fail(k, lat->value_text(k),
+                          "no 'source' entry: not supported, the source streams one point word a cycle "
+                          "(docs/pipeline.md) and latency comes from the models (docs/estimate.md); set ii/depth "
+                          "overrides of a stage kind or a stage instead");
             auto n = lat->child(k);
             h.latency[k] = read_latency(n, h.latency.count(k) ? h.latency[k] : LatencyOverride{});
         }

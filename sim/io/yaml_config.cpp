@@ -167,6 +167,16 @@ std::string ConfigNode::scalar_text() const {
     return node_.Scalar();
 }
 
+std::string ConfigNode::value_text(const std::string& key) const {
+    const YAML::Node n = lookup(key);
+    if (n.IsScalar()) return n.Scalar();
+    YAML::Emitter out;
+    out.SetMapFormat(YAML::Flow);
+    out.SetSeqFormat(YAML::Flow);
+    out << n;
+    return out.c_str();
+}
+
 long long ConfigNode::integer(const std::string& key, long long lo, long long hi) {
     YAML::Node n = lookup(key);
     if (!n.IsDefined() || n.IsNull()) throw InputError(where(key) + ": missing (required, an integer in [" +

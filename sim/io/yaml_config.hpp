@@ -44,6 +44,9 @@ public:
 
     // This node as a scalar (for sequences of scalars).
     std::string scalar_text() const;
+    // A field's value as errors quote it: a scalar's text, a map or list in one-line flow
+    // style ("{ii: 2}").
+    std::string value_text(const std::string& key) const;
 
     // Throws naming the first key of this map nobody read (recursion is the caller's:
     // every child a reader took is checked when the reader calls this on it).
