@@ -1,4 +1,4 @@
-// The analytic sweep's speed (issue 6 target: 10,000 configs in under 10 s on one core):
+// The analytic sweep's speed (target: 10,000 configs in under 10 s on one core):
 // 10,000 foldings of PointMLP-Lite on the ZC706 (six swept parameters, all valid), each
 // applied, built without weights, estimated (timing + resources) — as `hls4pc-sim sweep`
 // does, without writing files. Also the cost of each step on the default config.

@@ -1,8 +1,8 @@
-// Issue 8's figures, all measured in one run on this machine: the bit-exact functional
-// path of the default model (PointMLP-Lite, 512 points, 8/8 bits, the weights trained on
-// data/procedural40 and its test clouds) in samples/s on 1 thread and on all cores; the
-// timed SystemC frame; `estimate` configs/s; the peak memory a frame; and, when
-// python3-torch is installed, PyTorch float32 inference of the same topology
+// The figures of docs/performance.md, all measured in one run on this machine: the
+// bit-exact functional path of the default model (PointMLP-Lite, 512 points, 8/8 bits, the
+// weights trained on data/procedural40 and its test clouds) in samples/s on 1 thread and on
+// all cores; the timed SystemC frame; `estimate` configs/s; the peak memory a frame; and,
+// when python3-torch is installed, PyTorch float32 inference of the same topology
 // (bench/pytorch_pointmlp_lite.py, plain PyTorch, random weights) with the ratio
 // functional(all threads) / PyTorch(best of its thread counts).
 //

@@ -1,7 +1,7 @@
 # Resource-model coefficients: every number the resource models (sim/resources/) use, with
 # its source or basis. docs/resources.md gives each model's formula. Recalibrate by editing
-# this file from your own synthesis/implementation reports (the `calibrate` command will
-# fit them from Vivado HLS csynth.xml reports). Every field is required; a misspelt field
+# this file from your own synthesis/implementation reports (the `calibrate` command fits
+# them from Vivado HLS csynth.xml reports, docs/calibrate.md). Every field is required; a misspelt field
 # is an error.
 #
 # Sources: "FINN" = Xilinx/finn src/finn/custom_op/fpgadataflow/ (matrixvectoractivation.py

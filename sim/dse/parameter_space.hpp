@@ -39,7 +39,8 @@ bool is_wildcard(const std::string& path);
 std::vector<std::string> expand_path(const std::string& path, const std::vector<std::string>& layers);
 
 // Checks a path's shape (field known, layer known when `layers` is given — `default` is
-// always accepted; latency keys are checked later by the builder) without a value.
+// always accepted; latency keys are the builder's to check, against the graph's stages)
+// without a value.
 void validate_path(const std::string& path, const std::vector<std::string>* layers = nullptr);
 
 // Sets one field. A layer without its own entry starts from the `default` entry (else the
