@@ -1,6 +1,7 @@
-// `estimate` (the latency models summed, no simulation) against the SystemC run: the
-// steady-state cycles a frame agree within 2% on the default config and on random valid
-// configs (docs/estimate.md says where and why they may differ).
+// `estimate` (the latency models summed, no simulation) against the SystemC run: with auto
+// FIFO depths, every steady-state interval between frame completions (after the first) of
+// the run equals the estimate's cycles a frame exactly, on the default config and on random
+// valid configs (docs/estimate.md, "Against the SystemC run", says where they may differ).
 #include <catch2/catch.hpp>
 
 #include <random>
@@ -16,13 +17,25 @@ using testsupport::random_divisor;
 
 namespace {
 
-double run_cycles_per_frame(const graph::Graph& g, std::uint64_t frames) {
-    const auto depths = systemc::resolve_depths(g);
+// The cycles between the completions of frames f and f+1 for f >= 1 of a `frames`-frame run
+// at auto depths (the first interval starts from an empty pipeline: not steady state).
+std::vector<std::uint64_t> steady_intervals(const graph::Graph& g, std::uint64_t frames) {
     systemc::SimOptions o;
     o.frames = frames;
-    const auto r = systemc::simulate(g, depths, o);
+    const auto r = systemc::simulate(g, systemc::resolve_depths(g), o);
     REQUIRE(r.completed);
-    return r.cycles_per_frame();
+    REQUIRE(r.frames.size() == frames);
+    std::vector<std::uint64_t> out;
+    for (std::size_t f = 2; f < r.frames.size(); ++f) out.push_back(r.frames[f].last_out - r.frames[f - 1].last_out);
+    return out;
+}
+
+void check_equal_to_estimate(const std::vector<std::uint64_t>& intervals, std::uint64_t estimate) {
+    REQUIRE(!intervals.empty());
+    for (std::size_t i = 0; i < intervals.size(); ++i) {
+        INFO("interval between frames " << i + 1 << " and " << i + 2);
+        CHECK(intervals[i] == estimate);
+    }
 }
 
 struct LayerShape {
@@ -62,9 +75,8 @@ TEST_CASE("estimate agrees with the SystemC run on the default config", "[pipeli
     const auto hw = graph::load_hw_spec(graph::default_hw_path());
     const auto g = graph::build_graph(graph::load_model_spec(hw.model), hw);
     const auto e = timing::estimate(g);
-    const double run = run_cycles_per_frame(g, 4);
-    INFO("estimate " << e.cycles_per_frame << ", run " << run);
-    CHECK(std::abs(run - (double)e.cycles_per_frame) <= 0.02 * (double)e.cycles_per_frame);
+    CHECK(e.cycles_per_frame == 556547);  // docs/hw-config.md: the first grouper's schedule
+    check_equal_to_estimate(steady_intervals(g, 4), e.cycles_per_frame);
 }
 
 TEST_CASE("estimate agrees with the SystemC run on random valid configs", "[pipeline][estimate]") {
@@ -74,7 +86,6 @@ TEST_CASE("estimate agrees with the SystemC run on random valid configs", "[pipe
     auto pick = [&](std::initializer_list<int> v) {
         return *(v.begin() + std::uniform_int_distribution<std::size_t>(0, v.size() - 1)(rng));
     };
-    int checked = 0;
     for (int trial = 0; trial < 24; ++trial) {
         graph::ModelSpec m;
         m.name = "random" + std::to_string(trial);
@@ -113,11 +124,8 @@ TEST_CASE("estimate agrees with the SystemC run on random valid configs", "[pipe
         b.seed = (std::uint64_t)trial;
         const auto g = graph::build_graph(m, hw, b);
         const auto e = timing::estimate(g);
-        const double run = run_cycles_per_frame(g, 4);
-        INFO("trial " << trial << " (" << g.stages.size() << " stages, bottleneck " << e.bottleneck << "): estimate "
-                      << e.cycles_per_frame << ", run " << run);
-        CHECK(std::abs(run - (double)e.cycles_per_frame) <= 0.02 * (double)e.cycles_per_frame);
-        ++checked;
+        INFO("trial " << trial << " (" << g.stages.size() << " stages, bottleneck " << e.bottleneck << ", estimate "
+                      << e.cycles_per_frame << ")");
+        check_equal_to_estimate(steady_intervals(g, 4), e.cycles_per_frame);
     }
-    CHECK(checked == 24);
 }
