@@ -58,20 +58,6 @@ ChosenVariant choose(const StageOptions& o) {
     throw_bad_value("stage KIND", o.kind, "one of " + graph::stage_kind_names() + " (see 'hls4pc-sim stage --list')");
 }
 
-// A key named in a descriptor's parameter list: "IFMChannels", or a group
-// "Input{Precision,IntPrecision}" standing for each of its spellings.
-bool documented(const std::vector<graph::ParamDoc>& params, const std::string& key) {
-    for (const auto& p : params) {
-        if (p.name == key) return true;
-        const auto brace = p.name.find('{');
-        if (brace == std::string::npos || key.rfind(p.name.substr(0, brace), 0) != 0) continue;
-        std::string rest = p.name.substr(brace + 1, p.name.size() - brace - 2) + ",";
-        for (std::size_t at = 0, comma; (comma = rest.find(',', at)) != std::string::npos; at = comma + 1)
-            if (p.name.substr(0, brace) + rest.substr(at, comma - at) == key) return true;
-    }
-    return false;
-}
-
 void require_path(const std::string& value, const char* flag, const std::string& kind) {
     if (value.empty()) throw InputError(std::string("stage ") + kind + ": " + flag + " is required for this kind");
 }
@@ -121,7 +107,7 @@ int run_stage(const StageOptions& o) {
     // The descriptor documents every key (`info`, docs/stages): a key read but not listed
     // there is a descriptor out of date, found by the first run that reads it.
     for (const auto& key : params.keys_read())
-        if (!documented(chosen.kind->params, key))
+        if (!graph::documents(chosen.kind->params, key))
             throw std::logic_error("stage kind '" + chosen.kind->name + "' reads parameter '" + key +
                                    "', which its descriptor does not document");
     fx::write_hex_dump(o.paths.out, result.out);

@@ -70,6 +70,8 @@ struct StageKindDocs {
     std::vector<ParamDoc> params;
     std::vector<PortDoc> inputs, outputs;
     std::vector<StatisticDoc> statistics;
+    // calibrate's parameters of a report's stage (a sidecar's keys, docs/calibrate.md).
+    std::vector<ParamDoc> calibration_params;
 };
 
 struct StageKindDescriptor : StageKindDocs {
@@ -95,6 +97,10 @@ const StageKindDescriptor* find_stage_kind(const std::string& name);
 const StageKindDescriptor& stage_kind(const std::string& name);
 // The canonical names, ", "-joined (error messages).
 std::string stage_kind_names();
+// Whether `params` lists `key`: by name, or a group "Input{Precision,IntPrecision}" standing
+// for each of its spellings. A reader that asks for a key its kind does not document is a
+// descriptor out of date (`stage` and calibrate check after each read).
+bool documents(const std::vector<ParamDoc>& params, const std::string& key);
 
 // One descriptor per StageConfig alternative, defined in sim/stages/<kind>.cpp: a config
 // type without one fails to link.

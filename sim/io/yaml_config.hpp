@@ -51,6 +51,8 @@ public:
     // Throws naming the first key of this map nobody read (recursion is the caller's:
     // every child a reader took is checked when the reader calls this on it).
     void reject_unknown_keys() const;
+    // Every key a reader asked for so far, given or not (what its documentation must list).
+    const std::set<std::string>& keys_read() const { return *read_; }
     [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& expected) const;
     std::string where(const std::string& key = "") const;  // "file: field a.b.c"
     const std::string& file() const { return *file_; }

@@ -305,8 +305,13 @@ CalibrationResult calibrate(const std::string& dir, const ResourceModel& model) 
         io::ConfigNode p(params, where, "");
         if (p.has("kind")) (void)p.text("kind");
         mod.kind = kind;
-        mod.node = graph::stage_kind(kind).calibration_stage(p);
+        const graph::StageKindDescriptor& descriptor = graph::stage_kind(kind);
+        mod.node = descriptor.calibration_stage(p);
         p.reject_unknown_keys();
+        for (const auto& key : p.keys_read())
+            if (key != "kind" && !graph::documents(descriptor.calibration_params, key))
+                throw std::logic_error("stage kind '" + kind + "': calibrate reads parameter '" + key +
+                                       "', which its descriptor does not document");
         mod.node.name = mod.name;
         mod.params = summary_of(p);
         r.modules.push_back(std::move(mod));

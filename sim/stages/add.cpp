@@ -91,7 +91,10 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
          stages::format_param("Output", "", "the sum")},
         {{"in0", "operand a: SIMD lanes of In1 a word"}, {"in1", "operand b: SIMD lanes of In2 a word"}},
         {{"out0", "SIMD lanes of Output a word"}},
-        {{"output", "values", "Q_Out(a + b) overflowed"}}},
+        {{"output", "values", "Q_Out(a + b) overflowed"}},
+        {{"channels", "int", "", "C"}, {"simd", "int", "", "SIMD"}, {"bits", "int", "8", "lane width"},
+         {"input_a_bits", "int", "bits", "operand a width"}, {"input_b_bits", "int", "bits", "operand b width"},
+         {"output_bits", "int", "bits", "sum width"}}},
         timing::make_add_latency(), resources::make_add_resources(), stages::add_defines,
         stages::add_calibration, stages::kCommand);
     return d;

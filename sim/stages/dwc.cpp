@@ -95,7 +95,9 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
          stages::format_param("Input", "", "the lane format (both sides)")},
         {{"in0", "InWidth-bit words, C/in_lanes a pixel"}},
         {{"out0", "OutWidth-bit words, C/out_lanes a pixel, the same values in the same order"}},
-        {}},
+        {},
+        {{"channels", "int", "", "C"}, {"in_lanes", "int", "", "lanes a word in"}, {"out_lanes", "int", "", "lanes a word out"},
+         {"bits", "int", "8", "lane width"}}},
         timing::make_dwc_latency(), resources::make_dwc_resources(), stages::dwc_defines,
         stages::dwc_calibration, stages::kCommand);
     return d;

@@ -133,7 +133,11 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
          {"knn.d2", "values", "kNN: a squared distance overflowed"},
          {"knn.float_swap", "values", "FPS: the float temporary of the swap changed a value"},
          {"feature", "values", "a feature overflowed the output format"},
-         {"knn.inf_hazard", "slots", "neighbour slots left unfilled: fewer than K points nearer than INF"}}},
+         {"knn.inf_hazard", "slots", "neighbour slots left unfilled: fewer than K points nearer than INF"}},
+        {{"points", "int", "", "N"}, {"groups", "int", "", "G (at most N)"}, {"neighbours", "int", "", "K"},
+         {"pes", "int", "", "distance PEs X"}, {"channels", "int", "", "feature channels D"},
+         {"point_bits", "int", "8", "coordinate width"}, {"feature_bits", "int", "8", "feature width"},
+         {"distance_bits", "int", "32", "distance width"}, {"sampling", "choice (urs|fps)", "urs", "the sampling"}}},
         timing::make_grouper_latency(), resources::make_grouper_resources(), stages::grouper_defines,
         stages::grouper_calibration, stages::grouper_stage_variants());
     return d;

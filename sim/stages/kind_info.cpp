@@ -82,6 +82,10 @@ std::string kind_info_text(const graph::StageKindDescriptor& d, const resources:
     for (const auto& p : d.params)
         o << "  " << p.name << "  " << p.type << (p.default_value.empty() ? ", required" : ", default " + p.default_value)
           << "\n      " << p.doc << "\n";
+    o << "\ncalibrate parameters (a report's sidecar keys, docs/calibrate.md)\n";
+    for (const auto& p : d.calibration_params)
+        o << "  " << p.name << "  " << p.type << (p.default_value.empty() ? ", required" : ", default " + p.default_value)
+          << "  " << p.doc << "\n";
     o << "\nports\n";
     for (const auto& p : d.inputs) o << "  " << p.name << "  " << p.doc << "\n";
     for (const auto& p : d.outputs) o << "  " << p.name << "  " << p.doc << "\n";
@@ -117,11 +121,18 @@ std::string kind_info_markdown(const graph::StageKindDescriptor& d) {
     std::ostringstream o;
     o << kGeneratedBegin << d.name << ".cpp; do not edit by hand -->\n\n";
     o << "## Reference (from the descriptor)\n\n"
-      << d.summary << ". Models " << d.library << ".\n\n";
+      << d.summary << ". The library's counterpart: " << d.library << ".\n\n";
     o << "### Parameters (`stage " << d.name << " --params` keys)\n\n| key | type | default | meaning |\n|---|---|---|---|\n";
     for (const auto& p : d.params)
         o << "| `" << p.name << "` | " << cell(p.type) << " | " << (p.default_value.empty() ? "required" : cell(p.default_value))
           << " | " << cell(p.doc) << " |\n";
+    o << "\n### calibrate parameters (a report's sidecar keys)\n\n| key | type | default | meaning |\n|---|---|---|---|\n";
+    for (const auto& p : d.calibration_params)
+        o << "| `" << p.name << "` | " << cell(p.type) << " | " << (p.default_value.empty() ? "required" : cell(p.default_value))
+          << " | " << cell(p.doc) << " |\n";
+    o << "\nA report's top module name starting with `" << d.name << "`";
+    for (const auto& a : d.aliases) o << " or `" << a << "`";
+    o << " (case-insensitive) is of this kind.\n";
     o << "\n### Ports\n\n| port | words |\n|---|---|\n";
     for (const auto& p : d.inputs) o << "| `" << p.name << "` | " << cell(p.doc) << " |\n";
     for (const auto& p : d.outputs) o << "| `" << p.name << "` | " << cell(p.doc) << " |\n";

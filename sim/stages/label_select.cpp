@@ -82,7 +82,9 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
          {"OutputPrecision", "int", "8", "label bits (ap_uint); must hold NumClasses-1"}},
         {{"in0", "PE lanes of scores a word, NumClasses/PE words a vector"}},
         {{"out0", "one label (ap_uint<OutputPrecision>) a word, NumTop words a vector"}},
-        {}},
+        {},
+        {{"classes", "int", "", "scores a vector"}, {"pe", "int", "", "lanes a word"}, {"top", "int", "1", "labels a vector"},
+         {"bits", "int", "8", "score width"}, {"label_bits", "int", "8", "label width"}}},
         timing::make_label_select_latency(), resources::make_label_select_resources(), stages::label_select_defines,
         stages::label_select_calibration, stages::kCommand);
     return d;

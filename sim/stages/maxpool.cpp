@@ -107,7 +107,9 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
          stages::format_param("Output", "", "the output lanes")},
         {{"in0", "SIMD lanes of Input a word, C/SIMD words a pixel"}},
         {{"out0", "SIMD lanes of Output a word, one pixel a window"}},
-        {{"output", "values", "Q_Out(max) overflowed"}}},
+        {{"output", "values", "Q_Out(max) overflowed"}},
+        {{"channels", "int", "", "C"}, {"simd", "int", "", "SIMD"}, {"window", "int", "2", "pixels a window"},
+         {"bits", "int", "8", "lane width in and out"}}},
         timing::make_maxpool_latency(), resources::make_maxpool_resources(), stages::maxpool_defines,
         stages::maxpool_calibration, stages::kCommand);
     return d;

@@ -196,7 +196,14 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
         {{"mul", "values", "a product overflowed Mul"},
          {"acc", "values", "a partial sum overflowed Acc"},
          {"bias", "values", "the bias overflowed Acc"},
-         {"output", "values", "Q_Out(acc) overflowed Output"}}},
+         {"output", "values", "Q_Out(acc) overflowed Output"}},
+        {{"in_channels", "int", "", "C_in"}, {"out_channels", "int", "", "C_out"}, {"pe", "int", "", "PE"},
+         {"simd", "int", "", "SIMD"}, {"variant", "choice (conv|fc)", "conv", "the layer's kind"},
+         {"input_bits", "int", "8", "input width"}, {"weight_bits", "int", "8", "weight width"},
+         {"bias_bits", "int", "8", "bias width"}, {"mul_bits", "int", "input + weight bits", "product width"},
+         {"acc_bits", "int", "32", "accumulator width"}, {"output_bits", "int", "8", "output width"},
+         {"res_type", "choice (lut|dsp)", "lut", "multipliers in LUTs or DSPs"},
+         {"ram_style", "choice (auto|block|distributed)", "auto", "the weight memory's kind"}}},
         timing::make_mvau_latency(), resources::make_mvau_resources(), stages::mvau_defines,
         stages::mvau_calibration, stages::kCommand);
     return d;

@@ -29,6 +29,8 @@ void check_complete(const StageKindDescriptor& d) {
         {"calibration stage", d.calibration_stage != nullptr},
         {"stage command variants", d.stage_command != nullptr && !d.stage_command->empty()},
         {"ports", !d.inputs.empty() && !d.outputs.empty()},
+        {"parameter docs", !d.params.empty()},
+        {"calibrate parameter docs", !d.calibration_params.empty()},
     };
     for (const auto& [what, present] : pieces)
         if (!present) throw std::logic_error("stage kind '" + d.name + "': its descriptor has no " + what);
@@ -67,6 +69,19 @@ std::string stage_kind_names() {
     std::string s;
     for (const auto* k : all_stage_kinds()) s += (s.empty() ? "" : ", ") + k->name;
     return s;
+}
+
+bool documents(const std::vector<ParamDoc>& params, const std::string& key) {
+    for (const auto& p : params) {
+        if (p.name == key) return true;
+        const auto brace = p.name.find('{');
+        if (brace == std::string::npos || key.rfind(p.name.substr(0, brace), 0) != 0) continue;
+        const std::string stem = p.name.substr(0, brace);
+        const std::string rest = p.name.substr(brace + 1, p.name.size() - brace - 2) + ",";
+        for (std::size_t at = 0, comma; (comma = rest.find(',', at)) != std::string::npos; at = comma + 1)
+            if (stem + rest.substr(at, comma - at) == key) return true;
+    }
+    return false;
 }
 
 const char* kind_name(const StageConfig& c) { return stage_kind_of(c).name.c_str(); }

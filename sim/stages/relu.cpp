@@ -84,7 +84,8 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
          stages::format_param("Output", "", "the output lanes")},
         {{"in0", "SIMD lanes of Input a word, C/SIMD words a pixel"}},
         {{"out0", "SIMD lanes of Output a word, same shape as in0"}},
-        {{"output", "values", "Q_Out(x) overflowed (x >= 0)"}}},
+        {{"output", "values", "Q_Out(x) overflowed (x >= 0)"}},
+        {{"channels", "int", "", "C"}, {"simd", "int", "", "SIMD"}, {"bits", "int", "8", "lane width in and out"}}},
         timing::make_relu_latency(), resources::make_relu_resources(), stages::relu_defines,
         stages::relu_calibration, stages::kCommand);
     return d;

@@ -73,7 +73,9 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::g
          stages::format_param("Input", "", "the lanes (both outputs the same)")},
         {{"in0", "lanes of the format a word, C/lanes words a pixel"}},
         {{"out0", "the same words as in0"}, {"out1", "the same words as in0"}},
-        {}},
+        {},
+        {{"channels", "int", "", "C"}, {"lanes", "int", "", "lanes a word; divides channels"},
+         {"bits", "int", "8", "lane width"}}},
         timing::make_split_latency(), resources::make_split_resources(), stages::split_defines,
         stages::split_calibration, stages::kCommand);
     return d;

@@ -1,5 +1,5 @@
-// The latency model of each stage kind, one file each (timing/<kind>.cpp), registered by
-// kind name in latency_model.cpp.
+// The latency model of each stage kind, one file each (timing/<kind>.cpp); each kind's
+// descriptor (sim/stages/<kind>.cpp) holds its model.
 #pragma once
 
 #include <memory>

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "resources/resource_fixtures.hpp"
+#include "graph/stage_kind.hpp"
 #include "resources/resource_model_of.hpp"
 
 using namespace hls4pc;
@@ -227,7 +228,6 @@ TEST_CASE("resources: FIFO: SRL up to the threshold depth, BRAM above", "[resour
 }
 
 TEST_CASE("resources: every stage kind has a resource model", "[resources][stages]") {
-    for (const char* kind : {"split", "mvau", "relu", "maxpool", "add", "dwc", "grouper", "label_select"})
-        CHECK_NOTHROW(resource_model_of(kind));
+    for (const auto* kind : graph::all_stage_kinds()) CHECK(&resource_model_of(kind->name) == kind->resources);
     CHECK_THROWS_AS(resource_model_of("fps"), std::logic_error);
 }

@@ -21,6 +21,7 @@
 #include "graph/model_spec.hpp"
 #include "graph/stage_kind.hpp"
 #include "io/synthetic_clouds.hpp"
+#include "io/yaml_config.hpp"
 #include "resources/resource_model_of.hpp"
 #include "stages/kind_info.hpp"
 #include "stages/stage_command.hpp"
@@ -78,7 +79,8 @@ TEST_CASE("stage kinds: every kind's kernel, latency model, resource model and e
     const graph::Graph g = every_kind_graph(true);
     const auto model = resources::load_resource_model(resources::default_resource_model_path());
     for (const auto* d : graph::all_stage_kinds()) {
-        INFO("kind " << d->name);
+        INFO("kind " << d->name << ": a stage of it in the default model with skip connections (a kind no model "
+                         "builds cannot be checked end to end: the builder, graph/builder.cpp, must use it)");
         const graph::StageNode* s = first_of(g, d->name);
         REQUIRE(s != nullptr);
         CHECK(&graph::stage_kind_of(s->config) == d);
@@ -159,5 +161,24 @@ TEST_CASE("stage kinds: the counters a frame really produces are the ones the de
         INFO("stage " << g.stages[i].name);
         for (const auto& [name, count] : r.counters[i].overflows) CHECK(declared.count(name) == 1);
         for (const auto& [name, count] : r.counters[i].hazards) CHECK(declared.count(name) == 1);
+    }
+}
+
+TEST_CASE("stage kinds: calibrate's stage of every kind reads exactly the parameters its descriptor documents") {
+    const auto model = resources::load_resource_model(resources::default_resource_model_path());
+    for (const auto* d : graph::all_stage_kinds()) {
+        INFO("kind " << d->name);
+        // The required keys at 4 (every kind takes that for its sizes), the optional ones absent.
+        std::string yaml;
+        for (const auto& p : d->calibration_params)
+            if (p.default_value.empty()) yaml += p.name + ": 4\n";
+        io::ConfigNode n = io::ConfigNode::parse(yaml.empty() ? "{}" : yaml, "params.yaml");
+        const graph::StageNode s = d->calibration_stage(n);
+        CHECK(&graph::stage_kind_of(s.config) == d);
+        CHECK_NOTHROW(n.reject_unknown_keys());
+        std::set<std::string> documented;
+        for (const auto& p : d->calibration_params) documented.insert(p.name);
+        CHECK(n.keys_read() == documented);
+        CHECK(d->resources->estimate(s, model).lut > 0);
     }
 }
