@@ -43,16 +43,23 @@ void read_section(io::ConfigNode& root, const CoefficientSection& section, void*
     n.reject_unknown_keys();
 }
 
-// The sections every model has besides the stage kinds' own.
-const std::vector<CoefficientSection>& shared_sections() {
-    static const std::vector<CoefficientSection> s = {
-        SectionSchema<MemoryCoeffs>("memory")
+// The sections every model has besides the stage kinds' own, each with the member of
+// ResourceModel it fills.
+struct SharedSection {
+    CoefficientSection schema;
+    void* (*target)(ResourceModel&);
+};
+
+const std::vector<SharedSection>& shared_sections() {
+    static const std::vector<SharedSection> s = {
+        {SectionSchema<MemoryCoeffs>("memory")
             .number("lutram_depth", &MemoryCoeffs::lutram_depth, "words a LUT column holds", FitTarget::None, 1, 1 << 20)
             .number("lutram_luts_per_bit", &MemoryCoeffs::lutram_luts_per_bit, "LUTs a bit of width per column",
                     FitTarget::None, 0, 64)
             .number("auto_lutram_max_depth", &MemoryCoeffs::auto_lutram_max_depth,
                     "ram_style auto: LUTRAM at or below this depth, else BRAM", FitTarget::None, 0, 1 << 30),
-        SectionSchema<MultiplierCoeffs>("multiplier")
+         [](ResourceModel& m) -> void* { return &m.memory; }},
+        {SectionSchema<MultiplierCoeffs>("multiplier")
             .number("k_ceil", &MultiplierCoeffs::k_ceil, "LUT multiplier: k_ceil * s * ceil(s / ceil_bits)",
                     FitTarget::None, -kBig, kBig)
             .number("ceil_bits", &MultiplierCoeffs::ceil_bits, "LUT multiplier: inputs a LUT takes", FitTarget::None,
@@ -62,7 +69,8 @@ const std::vector<CoefficientSection>& shared_sections() {
             .number("k_const", &MultiplierCoeffs::k_const, "LUT multiplier: a constant", FitTarget::None, -kBig, kBig)
             .number("dsp_a_bits", &MultiplierCoeffs::dsp_a_bits, "DSP multiplier port A width", FitTarget::None, 1, 128)
             .number("dsp_b_bits", &MultiplierCoeffs::dsp_b_bits, "DSP multiplier port B width", FitTarget::None, 1, 128),
-        SectionSchema<FifoCoeffs>("fifo")
+         [](ResourceModel& m) -> void* { return &m.multiplier; }},
+        {SectionSchema<FifoCoeffs>("fifo")
             .number("srl_max_depth", &FifoCoeffs::srl_max_depth, "SRL up to this depth (words), BRAM above",
                     FitTarget::None, 0, 1 << 30)
             .number("srl_depth", &FifoCoeffs::srl_depth, "words a shift-register LUT holds", FitTarget::None, 1, 1 << 20)
@@ -71,12 +79,14 @@ const std::vector<CoefficientSection>& shared_sections() {
             .number("output_ff_per_bit", &FifoCoeffs::output_ff_per_bit, "FFs a bit of the output register")
             .number("base_lut", &FifoCoeffs::base_lut, "LUTs a FIFO")
             .number("base_ff", &FifoCoeffs::base_ff, "FFs a FIFO"),
-        SectionSchema<Resources>("shell")
+         [](ResourceModel& m) -> void* { return &m.fifo; }},
+        {SectionSchema<Resources>("shell")
             .number("lut", &Resources::lut, "LUTs of the shell (AXI DMA, interconnect, PS glue)")
             .number("ff", &Resources::ff, "FFs of the shell")
             .number("bram18", &Resources::bram18, "RAMB18s of the shell")
             .number("lutram", &Resources::lutram, "LUTs as memory of the shell")
             .number("dsp", &Resources::dsp, "DSPs of the shell"),
+         [](ResourceModel& m) -> void* { return &m.shell; }},
     };
     return s;
 }
@@ -94,8 +104,7 @@ ResourceModel load_resource_model(const std::string& path) {
     m.file = path;
     m.name = root.text("name");
     m.safe_fraction = req(root, "safe_fraction", 0.01, 1.0);
-    void* shared_targets[] = {&m.memory, &m.multiplier, &m.fifo, &m.shell};
-    for (std::size_t i = 0; i < shared_sections().size(); ++i) read_section(root, shared_sections()[i], shared_targets[i]);
+    for (const auto& section : shared_sections()) read_section(root, section.schema, section.target(m));
     if (m.shell.lutram > m.shell.lut)
         throw InputError(root.child("shell").where("lutram") + ": " + std::to_string(m.shell.lutram) +
                          " LUTs as memory, more than the shell's " + std::to_string(m.shell.lut) + " LUTs");
