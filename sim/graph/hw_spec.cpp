@@ -17,6 +17,48 @@ std::string resolve(const std::string& relative_to_file, const std::string& path
     return (fs::path(relative_to_file).parent_path() / p).lexically_normal().string();
 }
 
+std::shared_ptr<const ReportedSchedule> read_report(io::ConfigNode& n) {
+    auto r = std::make_shared<ReportedSchedule>();
+    constexpr long long kMax = 1000000000000000LL;  // 1e15 cycles: beyond any real report
+    r->file = n.text("file");
+    r->tool = n.text("tool", "");
+    r->version = n.text("version", "");
+    r->module = n.text("module");
+    if (n.has("latency")) r->latency = (std::uint64_t)n.integer("latency", 0, kMax);
+    else n.text("latency", "");
+    if (n.has("interval")) r->interval = (std::uint64_t)n.integer("interval", 0, kMax);
+    else n.text("interval", "");
+    if (auto loops = n.optional_child("loops")) {
+        for (auto& l : loops->items()) {
+            ReportedLoop x;
+            x.name = l.text("name");
+            x.trip_count = (std::uint64_t)l.integer("trip_count", 0, kMax);
+            x.ii = (std::uint64_t)l.integer("ii", 0, 0, kMax);
+            x.iteration_latency = (std::uint64_t)l.integer("iteration_latency", 0, 0, kMax);
+            x.latency = (std::uint64_t)l.integer("latency", 0, kMax);
+            l.reject_unknown_keys();
+            r->loops.push_back(x);
+        }
+    }
+    if (auto c = n.optional_child("cosim")) {
+        r->cosim_file = c->text("file");
+        if (c->has("latency")) r->cosim_latency = (std::uint64_t)c->integer("latency", 0, kMax);
+        else c->text("latency", "");
+        if (c->has("interval")) r->cosim_interval = (std::uint64_t)c->integer("interval", 1, kMax);
+        else c->text("interval", "");
+        c->reject_unknown_keys();
+    }
+    if (!r->latency && !r->interval && r->loops.empty() && !r->cosim_interval)
+        n.fail("latency", "", "at least one of latency, interval, loops or cosim.interval");
+    n.reject_unknown_keys();
+    return r;
+}
+
+ScheduleSource read_schedule(io::ConfigNode& n, const std::string& key, ScheduleSource fallback) {
+    const std::string v = n.choice(key, schedule_name(fallback), {"ideal", "as-written", "report"});
+    return *parse_schedule(v);
+}
+
 LatencyOverride read_latency(io::ConfigNode& n, LatencyOverride l) {
     if (n.has("ii")) {
         const std::string v = n.text("ii");
@@ -26,6 +68,9 @@ LatencyOverride read_latency(io::ConfigNode& n, LatencyOverride l) {
     }
     if (n.has("depth")) l.depth = (int)n.integer("depth", 0, 1 << 24);
     else n.text("depth", "");
+    if (n.has("schedule")) l.schedule = read_schedule(n, "schedule", ScheduleSource::AsWritten);
+    else n.text("schedule", "");
+    if (auto r = n.optional_child("report")) l.report = read_report(*r);
     n.reject_unknown_keys();
     return l;
 }
@@ -133,6 +178,11 @@ void read_into(const std::string& path, HwSpec& h, int depth) {
     } else {
         root.text("latency_defaults", "");
     }
+    if (root.has("schedule")) h.schedule = read_schedule(root, "schedule", h.schedule);
+    else root.text("schedule", "");
+    h.hls_tool = *parse_tool(root.choice("hls_tool", tool_name(h.hls_tool), {"vivado-hls-2019.2", "vitis-hls-2022.2"}));
+    if (root.has("operator_latency")) h.operator_latency = load_operator_latency(resolve(path, root.text("operator_latency")));
+    else root.text("operator_latency", "");
     if (auto lat = root.optional_child("latency")) {
         for (const auto& k : lat->keys()) {
             // The source is no HLS loop a synthesis report could time: it models the input
@@ -185,13 +235,35 @@ void LatencyOverride::apply_to(LatencyParams& l) const {
         l.ii = *ii == 0 ? 1 : *ii;
     }
     if (depth) l.depth = *depth;
+    if (schedule) l.schedule = *schedule;
+    if (report) l.report = report;
+}
+
+void HwSpec::force_schedule(std::optional<ScheduleSource> s, std::optional<HlsTool> t) {
+    if (t) hls_tool = *t;
+    if (!s) return;
+    schedule = *s;
+    report_fallback = *s == ScheduleSource::Report;
+    for (auto& kv : latency) kv.second.schedule.reset();
 }
 
 LatencyParams HwSpec::latency_for(const std::string& kind, const std::string& stage) const {
     LatencyParams l;
     if (auto it = latency_defaults.find(kind); it != latency_defaults.end()) it->second.apply_to(l);
     if (auto it = latency.find(kind); it != latency.end()) it->second.apply_to(l);
+    l.schedule = schedule;
+    l.tool = hls_tool;
+    l.clock_mhz = clock_mhz;
+    l.ops = operator_latency;
+    if (auto it = latency.find(kind); it != latency.end()) it->second.apply_to(l);
     if (auto it = latency.find(stage); it != latency.end()) it->second.apply_to(l);
+    if (l.schedule == ScheduleSource::Report && !l.report && report_fallback) {
+        l.schedule = ScheduleSource::AsWritten;
+        l.report_missing = true;
+    }
+    if (l.schedule == ScheduleSource::Report && !l.report)
+        throw InputError(file + ": field 'latency." + stage + "': schedule 'report' but no report for stage '" +
+                         stage + "' (expected a `report:` entry, as `hls4pc-sim calibrate --csynth DIR --write-hw` writes)");
     return l;
 }
 
@@ -205,6 +277,7 @@ HwSpec load_hw_spec(const std::string& path) {
     h.distance = fx::Format::parse("ap_fixed<32,22>");
     h.model = default_model_path();
     read_into(path, h, 0);
+    if (!h.operator_latency) h.operator_latency = load_operator_latency(default_operator_latency_path());
     return h;
 }
 

@@ -3,11 +3,13 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "fixed/format.hpp"
+#include "graph/schedule.hpp"
 #include "kernels/lfsr.hpp"
 
 namespace hls4pc::graph {
@@ -27,18 +29,28 @@ struct LayerFolding {
     LayerFormats formats;
 };
 
-// A stage's loop timing (spec section 8). `ii_fold`: II = the stage's fold (words a pixel),
-// the library's MaxPool1D behaviour.
+// A stage's loop timing. `ii`, `ii_fold`, `depth`: the ideal schedule's (spec section 8;
+// `ii_fold`: II = the stage's fold, the library's MaxPool1D). `schedule` picks the source
+// (graph/schedule.hpp); `tool` and `ops` time the as-written loops; `report` holds a
+// synthesis report's numbers for `schedule: report`.
 struct LatencyParams {
     int ii = 1;
     bool ii_fold = false;
     int depth = 1;  // pipeline depth, paid once a frame
+    ScheduleSource schedule = ScheduleSource::AsWritten;
+    HlsTool tool = HlsTool::VivadoHls2019_2;
+    double clock_mhz = 100.0;
+    std::shared_ptr<const OperatorLatency> ops;
+    std::shared_ptr<const ReportedSchedule> report;
+    bool report_missing = false;  // `--schedule report` on a stage without one: timed as written
 };
 
 // The fields a config entry sets; the rest come from the kind's defaults.
 struct LatencyOverride {
     std::optional<int> ii;  // 0 = "fold"
     std::optional<int> depth;
+    std::optional<ScheduleSource> schedule;
+    std::shared_ptr<const ReportedSchedule> report;
     void apply_to(LatencyParams& l) const;
 };
 
@@ -69,6 +81,15 @@ struct HwSpec {
     std::map<std::string, LayerFolding> layers;   // per layer name; "default" for the rest
     std::map<std::string, LatencyOverride> latency_defaults;  // per stage kind (data file)
     std::map<std::string, LatencyOverride> latency;           // per kind or stage name
+    // Where cycles come from unless a `latency:` entry says otherwise, the tool whose
+    // scheduling the as-written loops follow, and the operator table they are timed with.
+    ScheduleSource schedule = ScheduleSource::AsWritten;
+    HlsTool hls_tool = HlsTool::VivadoHls2019_2;
+    std::shared_ptr<const OperatorLatency> operator_latency;
+    // `--schedule` / `--hls-tool`: every stage, over the config's per-stage choices.
+    // `--schedule report` uses the reports there are and times the other stages as written.
+    void force_schedule(std::optional<ScheduleSource> s, std::optional<HlsTool> t);
+    bool report_fallback = false;
 
     // Published figures to compare against (paper preset): lut, ff, bram, dsp,
     // samples_per_second, gops. Reports print them beside the models' figures; nothing

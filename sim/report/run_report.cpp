@@ -1,4 +1,5 @@
 #include "report/run_report.hpp"
+#include "report/schedule_report.hpp"
 
 #include <cstdio>
 #include <iomanip>
@@ -71,7 +72,11 @@ json estimate_json(const timing::Estimate& e, const graph::Graph& g) {
                        {"latency_cycles", e.latency_cycles},
                        {"bottleneck", e.bottleneck},
                        {"gops", e.gops()},
-                       {"macs_per_frame", e.macs_per_frame}};
+                       {"macs_per_frame", e.macs_per_frame},
+                       {"schedule", schedule_summary(e, g)},
+                       {"cycles_per_frame_ideal", e.cycles_per_frame_ideal},
+                       {"samples_per_second_ideal", e.samples_per_second_ideal()},
+                       {"bottleneck_ideal", e.bottleneck_ideal}};
     j["stages"] = json::array();
     for (std::size_t i = 0; i < e.stages.size(); ++i) {
         const auto& s = e.stages[i];
@@ -83,6 +88,10 @@ json estimate_json(const timing::Estimate& e, const graph::Graph& g) {
                                {"first_out_cycle", s.first_out},
                                {"last_out_cycle", s.last_out},
                                {"macs_per_frame", s.macs_per_frame},
+                               {"schedule", graph::schedule_name(s.schedule)},
+                               {"hls_tool", graph::tool_name(g.stages[i].latency.tool)},
+                               {"cycles_ideal", s.cycles_ideal},
+                               {"loops", loops_json(s.loops)},
                                {"notes", s.notes}});
     }
     return j;
@@ -90,20 +99,26 @@ json estimate_json(const timing::Estimate& e, const graph::Graph& g) {
 
 void print_estimate(std::ostream& o, const timing::Estimate& e, const graph::Graph& g) {
     o << "model " << g.model_name << " on " << g.hw_name << " at " << g.clock_mhz << " MHz (estimate, no simulation)\n";
-    o << "  cycles/frame  " << e.cycles_per_frame << "   (bottleneck " << e.bottleneck << ")\n";
-    o << "  samples/s     " << fmt("%.1f", e.samples_per_second()) << "\n";
+    o << "  schedule      " << schedule_summary(e, g) << "\n";
+    o << "  cycles/frame  " << e.cycles_per_frame << "   (bottleneck " << e.bottleneck << "; ideal "
+      << e.cycles_per_frame_ideal << ", " << e.bottleneck_ideal << ")\n";
+    o << "  samples/s     " << fmt("%.1f", e.samples_per_second()) << "   (ideal " << fmt("%.1f", e.samples_per_second_ideal())
+      << ")\n";
     o << "  latency       " << e.latency_cycles << " cycles (" << fmt("%.3f", e.latency_cycles / g.clock_mhz / 1e3)
       << " ms)\n";
     o << "  GOPS          " << fmt("%.1f", e.gops()) << "   (" << fmt("%.2f", e.macs_per_frame / 1e6)
       << " M MAC/frame, one op a MAC)\n\n";
-    o << std::left << std::setw(24) << "stage" << std::setw(13) << "kind" << std::right << std::setw(12)
-      << "cycles/frame" << std::setw(6) << "II" << std::setw(8) << "load" << "\n";
+    o << std::left << std::setw(24) << "stage" << std::setw(13) << "kind" << std::setw(11) << "schedule" << std::right
+      << std::setw(12) << "cycles/frame" << std::setw(12) << "ideal" << std::setw(8) << "x ideal" << std::setw(8)
+      << "load" << "\n";
     for (std::size_t i = 0; i < e.stages.size(); ++i) {
         const auto& s = e.stages[i];
-        o << std::left << std::setw(24) << s.name << std::setw(13) << s.kind << std::right << std::setw(12)
-          << s.cycles_per_frame << std::setw(6) << ii_text(g.stages[i].latency) << std::setw(8)
+        o << std::left << std::setw(24) << s.name << std::setw(13) << s.kind << std::setw(11)
+          << graph::schedule_name(s.schedule) << std::right << std::setw(12) << s.cycles_per_frame << std::setw(12)
+          << s.cycles_ideal << std::setw(8) << fmt("%.2f", s.ratio()) << std::setw(8)
           << pct(s.cycles_per_frame, e.cycles_per_frame) << "\n";
     }
+    print_schedule_causes(o, e);
     for (const auto& s : e.stages)
         for (const auto& n : s.notes) o << "note: " << s.name << ": " << n << "\n";
 }
@@ -129,7 +144,10 @@ json run_report_json(const RunSummary& s) {
                        {"gops", g.macs_per_frame() * sps / 1e9},
                        {"macs_per_frame", g.macs_per_frame()},
                        {"estimate_cycles_per_frame", s.estimate.cycles_per_frame},
-                       {"frames_simulated", s.sim ? s.sim->frames.size() : 0}};
+                       {"frames_simulated", s.sim ? s.sim->frames.size() : 0},
+                       {"schedule", schedule_summary(s.estimate, g)},
+                       {"cycles_per_frame_ideal", s.estimate.cycles_per_frame_ideal},
+                       {"samples_per_second_ideal", s.estimate.samples_per_second_ideal()}};
     j["frames"] = json::array();
     std::size_t correct = 0;
     for (std::size_t f = 0; f < frame_count(s); ++f) {
@@ -190,6 +208,10 @@ json run_report_json(const RunSummary& s) {
                    {"ii", ii_text(node.latency)},
                    {"pipeline_depth", node.latency.depth},
                    {"schedule_cycles_per_frame", s.estimate.stages[i].cycles_per_frame},
+                   {"schedule", graph::schedule_name(s.estimate.stages[i].schedule)},
+                   {"hls_tool", graph::tool_name(node.latency.tool)},
+                   {"cycles_ideal", s.estimate.stages[i].cycles_ideal},
+                   {"loops", loops_json(s.estimate.stages[i].loops)},
                    {"overflows", counters_json(per_stage[i].overflows)},
                    {"hazards", counters_json(per_stage[i].hazards)},
                    {"notes", s.estimate.stages[i].notes}};
@@ -232,9 +254,11 @@ void print_run_report(std::ostream& o, const RunSummary& s) {
     } else {
         o << "throughput (estimate: --functional runs no timing)\n";
     }
+    o << "  schedule      " << schedule_summary(s.estimate, g) << "\n";
     o << "  cycles/frame  " << fmt("%.0f", t.cycles_per_frame) << "   (estimate " << s.estimate.cycles_per_frame
-      << "; bottleneck " << t.bottleneck << ")\n";
-    o << "  samples/s     " << fmt("%.1f", sps) << "\n";
+      << "; bottleneck " << t.bottleneck << "; ideal " << s.estimate.cycles_per_frame_ideal << ")\n";
+    o << "  samples/s     " << fmt("%.1f", sps) << "   (ideal " << fmt("%.1f", s.estimate.samples_per_second_ideal())
+      << ")\n";
     o << "  latency       " << fmt("%.0f", t.latency) << " cycles, first input word to last output word\n";
     o << "  GOPS          " << fmt("%.1f", g.macs_per_frame() * sps / 1e9) << "   ("
       << fmt("%.2f", g.macs_per_frame() / 1e6) << " M MAC/frame, one op a MAC as the paper counts)\n\n";
@@ -279,6 +303,7 @@ void print_run_report(std::ostream& o, const RunSummary& s) {
               << std::setw(10) << (f.min_depth >= 0 ? std::to_string(f.min_depth) : "-") << "\n";
         o << "  depths in words; * = auto. " << s.fifo_sizing << "\n";
     }
+    print_schedule_causes(o, s.estimate);
     std::uint64_t hz = 0;
     for (std::size_t i = 0; i < g.stages.size(); ++i)
         for (const auto& n2 : s.estimate.stages[i].notes) o << "note: " << g.stages[i].name << ": " << n2 << "\n";

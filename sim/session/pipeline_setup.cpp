@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "resources/resource_estimate.hpp"
+#include "util/error.hpp"
 #include "resources/resources.hpp"
 
 namespace hls4pc::session {
@@ -12,6 +13,12 @@ namespace hls4pc::session {
 Pipeline load_pipeline(const PipelineOptions& o) {
     Pipeline p;
     p.hw = graph::load_hw_spec(o.hw.empty() ? graph::default_hw_path() : o.hw);
+    p.hw.force_schedule(o.schedule.empty() ? std::nullopt : graph::parse_schedule(o.schedule),
+                        o.hls_tool.empty() ? std::nullopt : graph::parse_tool(o.hls_tool));
+    if (!o.schedule.empty() && !graph::parse_schedule(o.schedule))
+        throw InputError("--schedule '" + o.schedule + "': expected ideal, as-written or report");
+    if (!o.hls_tool.empty() && !graph::parse_tool(o.hls_tool))
+        throw InputError("--hls-tool '" + o.hls_tool + "': expected vivado-hls-2019.2 or vitis-hls-2022.2");
     p.model = graph::load_model_spec(o.model.empty() ? p.hw.model : o.model);
     if (o.skip_connections) p.model.skip_connections = true;
     if (!o.weights.empty()) {

@@ -26,6 +26,8 @@ struct PipelineOptions {
     bool skip_connections = false;
     std::string resource_model;  // "" = hw_config/resource_model.yaml
     std::string devices;         // "" = hw_config/devices.yaml
+    std::string schedule;        // "" = the hw config's; ideal | as-written | report (every stage)
+    std::string hls_tool;        // "" = the hw config's; vivado-hls-2019.2 | vitis-hls-2022.2
 };
 
 // The configs and the weights file (when given).

@@ -300,6 +300,9 @@ StageEstimate stage_estimate(const graph::StageNode& node, const FrameSchedule& 
     se.cycles_per_frame = s.busy_cycles();
     se.macs_per_frame = node.macs_per_frame;
     se.notes = s.notes;
+    se.schedule = s.source;
+    se.cycles_ideal = s.cycles_ideal;
+    se.loops = s.loops;
     return se;
 }
 
@@ -321,6 +324,8 @@ Estimate estimate(const graph::Graph& g) {
     }
     e.cycles_per_frame = src.busy_cycles();
     e.bottleneck = "source";
+    e.cycles_per_frame_ideal = e.cycles_per_frame;
+    e.bottleneck_ideal = "source";
     e.stages.reserve(g.stages.size());
     for (std::size_t i = 0; i < g.stages.size(); ++i) {
         const auto& node = g.stages[i];
@@ -350,6 +355,10 @@ Estimate estimate(const graph::Graph& g) {
             e.cycles_per_frame = se.cycles_per_frame;
             e.bottleneck = se.name;
         }
+        if (se.cycles_ideal > e.cycles_per_frame_ideal) {
+            e.cycles_per_frame_ideal = se.cycles_ideal;
+            e.bottleneck_ideal = se.name;
+        }
         e.stages.push_back(std::move(se));
     }
     std::vector<u64> occupancy(g.channels.size());
@@ -372,6 +381,8 @@ Estimate estimate_reference(const graph::Graph& g) {
     arrivals[g.input_channel] = play_tokens(src, {}, 1)[0];
     e.cycles_per_frame = src.busy_cycles();
     e.bottleneck = "source";
+    e.cycles_per_frame_ideal = e.cycles_per_frame;
+    e.bottleneck_ideal = "source";
     for (std::size_t i = 0; i < g.stages.size(); ++i) {
         const auto& node = g.stages[i];
         const FrameSchedule s = stage_schedule(g, (int)i);
@@ -390,6 +401,10 @@ Estimate estimate_reference(const graph::Graph& g) {
         if (se.cycles_per_frame > e.cycles_per_frame) {
             e.cycles_per_frame = se.cycles_per_frame;
             e.bottleneck = se.name;
+        }
+        if (se.cycles_ideal > e.cycles_per_frame_ideal) {
+            e.cycles_per_frame_ideal = se.cycles_ideal;
+            e.bottleneck_ideal = se.name;
         }
         e.stages.push_back(std::move(se));
     }

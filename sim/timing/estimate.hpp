@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "graph/graph.hpp"
+#include "timing/loop_nest.hpp"
 
 namespace hls4pc::timing {
 
@@ -20,12 +21,18 @@ struct StageEstimate {
     std::uint64_t last_out = 0;          // cycle of its last output token
     double macs_per_frame = 0;
     std::vector<std::string> notes;
+    graph::ScheduleSource schedule = graph::ScheduleSource::Ideal;  // where cycles_per_frame comes from
+    std::uint64_t cycles_ideal = 0;  // the same stage under the ideal schedule
+    LoopSchedule loops;              // its kernel's loops, timed
+    double ratio() const { return cycles_ideal ? (double)cycles_per_frame / (double)cycles_ideal : 1.0; }
 };
 
 struct Estimate {
     std::vector<StageEstimate> stages;
     std::uint64_t cycles_per_frame = 0;  // the bottleneck's
     std::string bottleneck;
+    std::uint64_t cycles_per_frame_ideal = 0;  // the same under the ideal schedule (every stage)
+    std::string bottleneck_ideal;
     std::uint64_t latency_cycles = 0;    // first input word to last output word, one frame
     double clock_mhz = 0;
     double macs_per_frame = 0;
@@ -35,6 +42,9 @@ struct Estimate {
     std::vector<std::uint64_t> fifo_depths;
     std::vector<std::uint64_t> fifo_occupancy;  // the one-frame occupancy, words
     double samples_per_second() const { return cycles_per_frame ? clock_mhz * 1e6 / (double)cycles_per_frame : 0; }
+    double samples_per_second_ideal() const {
+        return cycles_per_frame_ideal ? clock_mhz * 1e6 / (double)cycles_per_frame_ideal : 0;
+    }
     double gops() const { return macs_per_frame * samples_per_second() / 1e9; }  // one op a MAC, as the paper
 };
 

@@ -15,4 +15,41 @@ FrameSchedule pixelwise_schedule(std::uint64_t pixels, std::uint64_t cycles, int
     return f;
 }
 
+std::uint64_t cycles_per_iteration(const LoopTiming& t, bool ideal, std::uint64_t ideal_ii) {
+    if (ideal) return ideal_ii;
+    return t.pipelined ? t.ii : t.iteration_latency;
+}
+
+void spread(std::vector<Step>& body, std::uint64_t tokens, std::uint64_t cycles, std::array<std::uint32_t, kMaxPorts> reads,
+            std::array<std::uint32_t, kMaxPorts> writes) {
+    if (tokens == 0) {
+        if (cycles) body.push_back(Step{1, cycles, {}, {}});
+        return;
+    }
+    body.push_back(Step{tokens, cycles / tokens, reads, writes});
+    if (cycles % tokens) body.push_back(Step{1, cycles % tokens, {}, {}});
+}
+
+FrameSchedule one_loop_frame(const graph::StageNode& n, const LoopSchedule& s, const std::string& loop,
+                             std::uint64_t words, int inputs, int outputs, bool ideal, std::uint64_t ideal_ii) {
+    const LoopTiming& t = s.loop(loop);
+    return pixelwise_schedule(n.pixels_in, words * cycles_per_iteration(t, ideal, ideal_ii), inputs, outputs, 0);
+}
+
+LoopSpec pipelined_loop(const std::string& name, const std::string& hls_name, const std::string& code,
+                        std::uint64_t trips, std::vector<std::pair<std::string, std::uint32_t>> streams,
+                        std::vector<Op> body) {
+    LoopSpec l;
+    l.name = name;
+    l.hls_name = hls_name;
+    l.code = code;
+    l.trips = {trips};
+    l.ideal_trips = {trips};
+    l.pipeline_pragma = true;
+    l.pragma_ii = 1;
+    l.streams = std::move(streams);
+    l.body = std::move(body);
+    return l;
+}
+
 }  // namespace hls4pc::timing
