@@ -15,6 +15,7 @@ option(HLS4PC_FUZZ "build only the libFuzzer targets in fuzz/ (needs clang; fuzz
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)  # SystemC ships only a .pc file
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)  # Debian's has no CMake config
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(spdlog REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
@@ -47,6 +48,7 @@ target_include_directories(hls4pc PUBLIC ${CMAKE_SOURCE_DIR}/sim)
 target_compile_definitions(hls4pc PUBLIC SC_INCLUDE_FX HLS4PC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(hls4pc PUBLIC PkgConfig::SYSTEMC Eigen3::Eigen spdlog::spdlog
                       hdf5::hdf5_cpp hdf5::hdf5 nlohmann_json::nlohmann_json yaml-cpp CLI11::CLI11)
+target_link_libraries(hls4pc PRIVATE PkgConfig::TINYXML2)  # only sim/io/hls_report*.cpp see it
 
 file(GLOB_RECURSE HLS4PC_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/app/*.cpp)
 add_executable(hls4pc-sim ${HLS4PC_APP_SOURCES})

@@ -15,8 +15,8 @@
 #include <stdexcept>
 
 #include "graph/stage_kind.hpp"
+#include "io/hls_report.hpp"
 #include "io/yaml_config.hpp"
-#include "resources/calibrate_xml.hpp"
 #include "resources/resource_model_of.hpp"
 #include "util/error.hpp"
 
@@ -247,10 +247,34 @@ Fitted fit_group(const std::string& kind, const std::string& resource, const std
 
 }  // namespace
 
+CsynthReport read_csynth(const std::string& path) {
+    const io::HlsModuleReport top = io::read_csynth_modules(path).front();
+    CsynthReport r;
+    r.file = path;
+    r.top = top.module;
+    r.part = top.part;
+    auto need = [&](const std::optional<double>& v, const char* name) {
+        if (!v)
+            throw InputError(path + ": AreaEstimates/Resources has no <" + name +
+                             "> (calibrate needs LUT, FF and BRAM_18K; not a csynth report?)");
+        return *v;
+    };
+    r.lut = need(top.lut, "LUT");
+    r.ff = need(top.ff, "FF");
+    r.bram18 = need(top.bram18, "BRAM_18K");
+    r.dsp = top.dsp.value_or(0);
+    return r;
+}
+
 CalibrationResult calibrate(const std::string& dir, const ResourceModel& model) {
     CalibrationResult r;
     r.before = model;
-    const auto files = find_csynth_reports(dir);
+    std::vector<std::string> files;
+    try {
+        files = io::find_csynth_reports(dir);
+    } catch (const InputError& e) {
+        throw InputError(std::string("--csynth ") + e.what());
+    }
     if (files.empty()) throw InputError("--csynth " + dir + ": no csynth.xml or *_csynth.xml reports in it");
     for (const auto& file : files) {
         const CsynthReport rep = read_csynth(file);

@@ -1,7 +1,7 @@
 // `calibrate`: fits resource-model coefficients (hw_config/resource_model.yaml) to Vivado HLS
 // synthesis reports of single modules (docs/calibrate.md).
 //
-// Each report (csynth.xml or <module>_csynth.xml, calibrate_xml.hpp) is one stage: its kind
+// Each report (csynth.xml or <module>_csynth.xml, read by io/hls_report.hpp) is one stage: its kind
 // and parameters come from a sidecar YAML beside it (the report's name with "csynth.xml"
 // replaced by "params.yaml": csynth.xml -> params.yaml, mvau_a_csynth.xml ->
 // mvau_a_params.yaml), else from the top module's name (`relu_ch64_simd16`: the kind, then
@@ -57,7 +57,20 @@ struct CalibrationResult {
     ResourceModel before, after;       // `after` with the coefficients as written (6 significant digits)
 };
 
-// Reads every report under `dir` (find_csynth_reports), maps each to a stage, fits. A
+// The part of a Vivado HLS / Vitis HLS synthesis report calibrate fits to: the top module's
+// resources (io::read_csynth_modules' first module).
+struct CsynthReport {
+    std::string file;
+    std::string top;   // UserAssignments/TopModelName ("" if absent)
+    std::string part;  // UserAssignments/Part
+    double lut = 0, ff = 0, bram18 = 0, dsp = 0;  // AreaEstimates/Resources: LUT, FF, BRAM_18K, DSP48E|DSP
+};
+
+// LUT, FF and BRAM_18K are required (an InputError naming the file and the element when one
+// is absent), DSP48E (Vivado HLS) or DSP (Vitis HLS) taken when present (else 0).
+CsynthReport read_csynth(const std::string& path);
+
+// Reads every report under `dir` (io::find_csynth_reports), maps each to a stage, fits. A
 // malformed report or sidecar is an InputError naming the file; no usable report is one too.
 CalibrationResult calibrate(const std::string& dir, const ResourceModel& model);
 

@@ -11,7 +11,8 @@
 #include <sstream>
 
 #include "graph/graph.hpp"
-#include "resources/calibrate_xml.hpp"
+#include "io/hls_report.hpp"
+#include "resources/calibrate.hpp"
 #include "resources/resource_model_of.hpp"
 #include "resources/resources.hpp"
 #include "resources/stage_coefficients.hpp"
@@ -196,7 +197,7 @@ TEST_CASE("calibrate CLI: reports made from known coefficients are fitted back t
     CHECK_THAT(r.out, Contains("--out FILE"));
 }
 
-TEST_CASE("calibrate: the csynth reader takes Vitis HLS's <DSP> and rejects what is not a report",
+TEST_CASE("calibrate: the csynth reader takes Vitis HLS's <DSP> and needs LUT, FF and BRAM_18K",
           "[resources][calibrate]") {
     testsupport::ScratchDir d("calibrate-xml");
     std::string vitis = csynth_xml("top", 100, 200, 2, 0);
@@ -210,15 +211,15 @@ TEST_CASE("calibrate: the csynth reader takes Vitis HLS's <DSP> and rejects what
     CHECK(rep.ff == 200);
     CHECK(rep.bram18 == 2);
     CHECK(rep.dsp == 7);
-    const auto x = resources::parse_xml("<a x='1'><b>&lt;&#65;&amp;<![CDATA[<raw>]]></b><c/></a>", "t.xml");
-    REQUIRE(x.child("b"));
-    CHECK(x.child("b")->text == "<A&<raw>");
-    CHECK(x.child("c"));
-    CHECK_THROWS_WITH(resources::parse_xml("<a><b></a>", "t.xml"), Contains("t.xml:1") && Contains("</a> closes <b>"));
-    CHECK_THROWS_WITH(resources::parse_xml("<a>&bogus;</a>", "t.xml"), Contains("unknown entity"));
-    CHECK_THROWS_WITH(resources::parse_xml("", "t.xml"), Contains("no root element"));
-    const auto files = resources::find_csynth_reports(d.path.string());
-    CHECK(files.size() == 1);
+    // DSP is optional (0 when absent), BRAM_18K is not.
+    std::string no_dsp = std::regex_replace(vitis, std::regex("<DSP>7</DSP>"), "");
+    write(d.path / "n" / "csynth.xml", no_dsp);
+    CHECK(resources::read_csynth((d.path / "n" / "csynth.xml").string()).dsp == 0);
+    write(d.path / "b" / "csynth.xml", std::regex_replace(no_dsp, std::regex("<BRAM_18K>2</BRAM_18K>"), ""));
+    CHECK_THROWS_WITH(resources::read_csynth((d.path / "b" / "csynth.xml").string()),
+                      Contains((d.path / "b" / "csynth.xml").string()) && Contains("<BRAM_18K>"));
+    const auto files = io::find_csynth_reports(d.path.string());
+    CHECK(files.size() == 3);
 }
 
 TEST_CASE("calibrate CLI: a malformed report or sidecar is exit 2 naming the file", "[app][calibrate]") {
