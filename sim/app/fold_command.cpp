@@ -203,6 +203,7 @@ void add_fold_command(CLI::App& parent, CommandRun& run) {
     cmd->add_option("--target-sps", o->target_sps, "target samples (frames) a second")->required();
     cmd->add_option("--model", o->pipeline.model, "model topology (default: the hw config's model)");
     cmd->add_option("--hw", o->pipeline.hw, "hardware config to fold (default: hw_config/zc706_pointmlp_lite.yaml)");
+    add_schedule_options(cmd, o->pipeline);
     cmd->add_option("--device", o->device, "device name or part (default: the hw config's device)");
     cmd->add_option("--max-util", o->max_util, "fraction of every device resource the folding may use (0.8)");
     cmd->add_option("--out", o->out, "write the folded hardware config (YAML) here");

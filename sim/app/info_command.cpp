@@ -63,19 +63,9 @@ int run_info(const InfoOptions& o) {
     // An example stage of this kind from the default configuration, with the coefficients
     // in force: what the descriptor's models make of a real stage.
     const resources::ResourceModel model = resources::load_resource_model(resources::default_resource_model_path());
-    // (With skip connections when the plain one has none: the residual add.)
-    const graph::HwSpec hw = graph::load_hw_spec(graph::default_hw_path());
-    graph::ModelSpec spec = graph::load_model_spec(hw.model);
-    graph::BuildOptions b;
-    b.with_weights = false;
-    for (bool skips : {spec.skip_connections, true}) {
-        spec.skip_connections = skips;
-        const graph::Graph g = graph::build_graph(spec, hw, b);
-        for (const auto& s : g.stages)
-            if (s.kind() == d->name) {
-                std::cout << stages::kind_info_text(*d, &model, &s);
-                return 0;
-            }
+    if (const auto s = stages::example_stage(d->name)) {
+        std::cout << stages::kind_info_text(*d, &model, &*s);
+        return 0;
     }
     std::cout << stages::kind_info_text(*d, &model, nullptr);
     return 0;

@@ -10,5 +10,7 @@
 namespace hls4pc::app {
 
 void add_pipeline_options(CLI::App* cmd, session::PipelineOptions& o);
+// --schedule and --hls-tool alone (fold and sweep, which take their own other options).
+void add_schedule_options(CLI::App* cmd, session::PipelineOptions& o);
 
 }  // namespace hls4pc::app

@@ -112,6 +112,7 @@ void add_sweep_command(CLI::App& parent, CommandRun& run) {
     cmd->add_option("--resource-model", o->pipeline.resource_model, "resource coefficients (default hw_config/resource_model.yaml)");
     cmd->add_option("--devices", o->pipeline.devices, "device table (default hw_config/devices.yaml)");
     cmd->add_flag("--skip-connections", o->pipeline.skip_connections, "residual adds in every block");
+    add_schedule_options(cmd, o->pipeline);
     cmd->callback([o, &run] { run = [o] { return run_sweep_command(*o); }; });
 }
 

@@ -25,6 +25,10 @@ std::string folded_config_yaml(const FoldProblem& p, const FoldResult& r, const 
     if (!model_path.empty()) y << "model: \"" << model_path << "\"\n";
     y << "name: " << p.base().name << "-fold\n";
     y << "device: " << p.device().part << "\n";
+    // The schedule it was folded under (a `--schedule` of the fold run included), so that
+    // `estimate --hw` on this file gives the same cycles; a forced `report` stays with the base.
+    if (p.base().schedule != graph::ScheduleSource::Report) y << "schedule: " << graph::schedule_name(p.base().schedule) << "\n";
+    y << "hls_tool: " << graph::tool_name(p.base().hls_tool) << "\n";
     y << "knn: {pes: " << r.folding.knn_pes << "}\n";
     y << "layers:\n";
     for (const auto& l : p.layers()) {

@@ -108,11 +108,14 @@ public:
                 auto& fc = std::get<kernels::MvauConfig>(full.config);
                 fc.pe = fc.out_channels;
                 fc.simd = fc.in_channels;
+                full.latency.schedule = graph::ScheduleSource::Ideal;  // a roofline of the ideal schedule
                 l.floor = timing::latency_model("mvau").schedule(full).busy_cycles();
                 total_macs_ += l.macs;
                 layers_.push_back(l);
             } else if (s.kind() == "grouper") {
-                Grouper gr{s.name, s, grouper_pe_cost(std::get<kernels::GrouperConfig>(s.config), m), 0};
+                graph::StageNode ideal = s;
+                ideal.latency.schedule = graph::ScheduleSource::Ideal;
+                Grouper gr{s.name, ideal, grouper_pe_cost(std::get<kernels::GrouperConfig>(s.config), m), 0};
                 gr.floor = gr.cycles(std::get<kernels::GrouperConfig>(s.config).N);
                 groupers_.push_back(std::move(gr));
             }

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "graph/builder.hpp"
 #include "resources/resource_model_of.hpp"
 #include "stages/stage_command.hpp"
 #include "systemc/sim_result.hpp"
@@ -59,7 +60,67 @@ std::string cell(std::string s) {
     return s;
 }
 
+// The kind's loops on an example stage, as each tool would schedule them, beside the ideal.
+std::string loop_table_markdown(const graph::StageKindDescriptor& d, const graph::StageNode& example) {
+    std::ostringstream o;
+    graph::StageNode n = example;
+    std::vector<timing::FrameSchedule> by_tool;
+    for (auto tool : {graph::HlsTool::VivadoHls2019_2, graph::HlsTool::VitisHls2022_2}) {
+        n.latency.schedule = graph::ScheduleSource::AsWritten;
+        n.latency.tool = tool;
+        by_tool.push_back(d.latency->schedule(n));
+    }
+    const auto& v = by_tool[0].loops.loops;
+    const auto& w = by_tool[1].loops.loops;
+    o << "\n### Loops as written (example: `" << example.name << "` of the default configuration)\n\n"
+      << "Function `" << d.latency->kernel_loops(n).function << "`. Per loop: trips an entry x entries a frame; for each "
+      << "tool pipelined or not, II (pipelined) or iteration cycles (not), and cycles a frame; the ideal (section 8) "
+      << "cycles. `hls4pc-sim estimate --report` gives the same rows for every stage (`stages[].loops`).\n\n"
+      << "| loop | HLS name | source | trips x entries | Vivado HLS 2019.2 | cycles | Vitis HLS 2022.2 | cycles | ideal |\n"
+      << "|---|---|---|---|---|---|---|---|---|\n";
+    auto how = [](const timing::LoopTiming& t) {
+        return t.pipelined ? "II " + std::to_string(t.ii) : "not pipelined, " + std::to_string(t.iteration_latency) + "-cycle iterations";
+    };
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const auto& t = v[i];
+        o << "| " << std::string(2 * (std::size_t)t.level, '.') << "`" << t.name << "` | " << cell(t.hls_name) << " | "
+          << cell(t.code) << " | " << t.trip_count << " x " << t.entries << " | " << cell(how(t)) << " | " << t.cycles
+          << " | " << (i < w.size() ? cell(how(w[i])) + " | " + std::to_string(w[i].cycles) : std::string("- | -")) << " | "
+          << t.cycles_ideal << " |\n";
+    }
+    o << "\nStage: " << by_tool[0].busy_cycles() << " cycles a frame as written for Vivado HLS 2019.2, "
+      << by_tool[1].busy_cycles() << " for Vitis HLS 2022.2, " << by_tool[0].cycles_ideal << " ideal.\n\nWhy:\n\n";
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        o << "- `" << v[i].name << "`: Vivado HLS 2019.2: " << cell(v[i].pipelined_reason);
+        if (v[i].pipelined) o << "; II " << v[i].ii << ": " << cell(v[i].ii_reason);
+        else if (v[i].pipeline_ii)
+            o << "; PIPELINE would reach II " << v[i].pipeline_ii << (v[i].port_bound.empty() ? "" : " (" + cell(v[i].port_bound) + ")");
+        if (i < w.size()) {
+            o << ". Vitis HLS 2022.2: " << cell(w[i].pipelined_reason);
+            if (w[i].pipelined) o << "; II " << w[i].ii << ": " << cell(w[i].ii_reason);
+        }
+        o << ".\n";
+    }
+    for (const auto& note : by_tool[0].loops.notes) o << "- " << cell(note) << ".\n";
+    return o.str();
+}
+
 }  // namespace
+
+std::optional<graph::StageNode> example_stage(const std::string& kind) {
+    const graph::HwSpec hw = graph::load_hw_spec(graph::default_hw_path());
+    graph::ModelSpec spec = graph::load_model_spec(hw.model);
+    graph::BuildOptions b;
+    b.with_weights = false;
+    // With skip connections when the plain model has none: the residual add.
+    for (bool skips : {spec.skip_connections, true}) {
+        spec.skip_connections = skips;
+        const graph::Graph g = graph::build_graph(spec, hw, b);
+        for (const auto& s : g.stages)
+            if (s.kind() == kind) return s;
+    }
+    return std::nullopt;
+}
 
 std::string kinds_table() {
     std::ostringstream o;
@@ -144,6 +205,7 @@ std::string kind_info_markdown(const graph::StageKindDescriptor& d) {
     }
     o << "\n### Latency model loops\n\n";
     for (const auto& l : d.latency->loops()) o << "- " << l << "\n";
+    if (const auto example = example_stage(d.name)) o << loop_table_markdown(d, *example);
     const resources::CoefficientSection section = d.resources->coefficients();
     o << "\n### Resource coefficients (`" << section.name << ":` in hw_config/resource_model.yaml)\n\n"
       << "| key | range | calibrate fits it for | meaning |\n|---|---|---|---|\n";

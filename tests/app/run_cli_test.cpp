@@ -82,8 +82,25 @@ TEST_CASE("estimate on the defaults and the paper preset", "[app][estimate]") {
     auto r = run_cli("estimate --report " + dir.file("e.json"));
     REQUIRE(r.exit_code == 0);
     const auto j = nlohmann::json::parse(testsupport::slurp(dir.file("e.json")));
-    CHECK(j["throughput"]["bottleneck"] == "s1.group");
+    // As written (the default) the unpartitioned weight memories bound the widest MVAUs; the
+    // ideal schedule's bottleneck is the first grouper (docs/hw-config.md).
+    CHECK(j["throughput"]["schedule"] == "as-written (Vivado HLS 2019.2)");
+    CHECK(j["throughput"]["bottleneck_ideal"] == "s1.group");
+    CHECK(j["throughput"]["cycles_per_frame_ideal"] == 556547);
+    CHECK(j["throughput"]["cycles_per_frame"].get<std::uint64_t>() > 556547);
     CHECK(j["throughput"]["macs_per_frame"].get<double>() == Approx(648.34e6).epsilon(1e-4));
+    CHECK_THAT(r.out, Contains("largest gaps to the ideal schedule") && Contains("weightMem"));
+    r = run_cli("estimate --schedule ideal --report " + dir.file("i.json"));
+    REQUIRE(r.exit_code == 0);
+    const auto ji = nlohmann::json::parse(testsupport::slurp(dir.file("i.json")));
+    CHECK(ji["throughput"]["bottleneck"] == "s1.group");
+    CHECK(ji["throughput"]["cycles_per_frame"] == 556547);
+    CHECK(ji["stages"][0]["schedule"] == "ideal");
+    r = run_cli("estimate --schedule fastest");
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("--schedule"));
+    r = run_cli("estimate --hls-tool vivado-2018");
+    CHECK(r.exit_code == 2);
     r = run_cli(std::string("estimate --hw ") + HLS4PC_SOURCE_DIR + "/hw_config/paper_zc706.yaml");
     CHECK(r.exit_code == 0);
     CHECK_THAT(r.out, Contains("paper-zc706"));

@@ -51,7 +51,10 @@ std::vector<int> divisors(int n) {
 }
 
 dse::FoldProblem default_problem(const std::string& device, double max_util) {
+    // The folding search is checked under the ideal schedule, where lanes buy cycles (as
+    // written, the unpartitioned weight memory makes II grow with PE x SIMD: docs/schedules.md).
     auto hw = graph::load_hw_spec(graph::default_hw_path());
+    hw.force_schedule(graph::ScheduleSource::Ideal, std::nullopt);
     auto model = graph::load_model_spec(hw.model);
     auto rm = resources::load_resource_model(resources::default_resource_model_path());
     const auto devices = resources::load_devices(resources::default_devices_path());
@@ -318,7 +321,7 @@ TEST_CASE("fold: an unreachable target reports the best that fits and the bindin
 
 TEST_CASE("fold CLI: the written config loads in estimate with the same cycles and resources", "[app][fold]") {
     testsupport::ScratchDir d("fold-cli");
-    auto r = testsupport::run_cli("fold --target-sps 60 --device zcu102 --out " + d.file("f.yaml") + " --report " +
+    auto r = testsupport::run_cli("fold --schedule ideal --target-sps 60 --device zcu102 --out " + d.file("f.yaml") + " --report " +
                                   d.file("f.json"));
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);

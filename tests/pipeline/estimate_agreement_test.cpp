@@ -71,12 +71,28 @@ std::vector<LayerShape> layer_shapes(const graph::ModelSpec& m) {
 
 }  // namespace
 
-TEST_CASE("estimate agrees with the SystemC run on the default config", "[pipeline][estimate]") {
-    const auto hw = graph::load_hw_spec(graph::default_hw_path());
+TEST_CASE("estimate agrees with the SystemC run on the default config, ideal schedule", "[pipeline][estimate]") {
+    auto hw = graph::load_hw_spec(graph::default_hw_path());
+    hw.force_schedule(graph::ScheduleSource::Ideal, std::nullopt);
     const auto g = graph::build_graph(graph::load_model_spec(hw.model), hw);
     const auto e = timing::estimate(g);
     CHECK(e.cycles_per_frame == 556547);  // docs/hw-config.md: the first grouper's schedule
+    CHECK(e.cycles_per_frame_ideal == e.cycles_per_frame);
     check_equal_to_estimate(steady_intervals(g, 4), e.cycles_per_frame);
+}
+
+TEST_CASE("estimate agrees with the SystemC run on the default config, as written by each tool",
+          "[pipeline][estimate]") {
+    for (auto tool : {graph::HlsTool::VivadoHls2019_2, graph::HlsTool::VitisHls2022_2}) {
+        auto hw = graph::load_hw_spec(graph::default_hw_path());
+        hw.force_schedule(graph::ScheduleSource::AsWritten, tool);
+        const auto g = graph::build_graph(graph::load_model_spec(hw.model), hw);
+        const auto e = timing::estimate(g);
+        INFO(graph::tool_name(tool) << ": estimate " << e.cycles_per_frame << ", bottleneck " << e.bottleneck);
+        CHECK(e.cycles_per_frame > e.cycles_per_frame_ideal);  // the library as written is slower
+        CHECK(e.cycles_per_frame_ideal == 556547);
+        check_equal_to_estimate(steady_intervals(g, 3), e.cycles_per_frame);
+    }
 }
 
 TEST_CASE("estimate agrees with the SystemC run on random valid configs", "[pipeline][estimate]") {
@@ -120,11 +136,14 @@ TEST_CASE("estimate agrees with the SystemC run on random valid configs", "[pipe
         }
         hw.latency["mvau"].depth = pick({1, 4, 12});
         hw.latency["maxpool"].ii = pick({0, 1});  // fold (the library) or 1
+        hw.force_schedule(pick({0, 1}) ? graph::ScheduleSource::Ideal : graph::ScheduleSource::AsWritten,
+                          pick({0, 1}) ? graph::HlsTool::VivadoHls2019_2 : graph::HlsTool::VitisHls2022_2);
         graph::BuildOptions b;
         b.seed = (std::uint64_t)trial;
         const auto g = graph::build_graph(m, hw, b);
         const auto e = timing::estimate(g);
-        INFO("trial " << trial << " (" << g.stages.size() << " stages, bottleneck " << e.bottleneck << ", estimate "
+        INFO("trial " << trial << " (" << graph::schedule_name(hw.schedule) << ", " << graph::tool_name(hw.hls_tool) << ", "
+                      << g.stages.size() << " stages, bottleneck " << e.bottleneck << ", estimate "
                       << e.cycles_per_frame << ")");
         check_equal_to_estimate(steady_intervals(g, 4), e.cycles_per_frame);
     }

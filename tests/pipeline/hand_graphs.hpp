@@ -7,6 +7,15 @@ namespace testsupport {
 
 using namespace hls4pc;
 
+// The section-8 timing these hand derivations assume (the ideal schedule).
+inline graph::LatencyParams ideal_latency(int ii, int depth) {
+    graph::LatencyParams l;
+    l.ii = ii;
+    l.depth = depth;
+    l.schedule = graph::ScheduleSource::Ideal;
+    return l;
+}
+
 // source -> A (relu, 3 lanes, depth 2) -> B (dwc 3 -> 1 lanes, depth 1) -> sink, 4 pixels
 // a frame (the cycle-by-cycle derivation is in token_timing_test.cpp).
 inline graph::Graph two_stage_graph() {
@@ -28,10 +37,10 @@ inline graph::Graph two_stage_graph() {
     graph::StageNode a, b;
     a.name = "A";
     a.config = relu;
-    a.latency = {1, false, 2};
+    a.latency = ideal_latency(1, 2);
     b.name = "B";
     b.config = dwc;
-    b.latency = {1, false, 1};
+    b.latency = ideal_latency(1, 1);
     for (auto* n : {&a, &b}) {
         n->pixels_in = n->pixels_out = 4;
         n->inputs = {0};
@@ -75,7 +84,7 @@ inline graph::Graph miswired_graph() {
         n.pixels_in = n.pixels_out = 4;
         n.inputs = std::move(in);
         n.outputs = std::move(out);
-        n.latency = {1, false, 1};
+        n.latency = ideal_latency(1, 1);
         return n;
     };
     kernels::AddConfig add;

@@ -191,7 +191,7 @@ TEST_CASE("resources: roofline: never below a folding that fits", "[resources][r
     // Just enough LUTs and DSPs for the default folding.
     d.lut = e.total.lut;
     d.dsp = std::max(1.0, e.total.dsp);
-    const double folding_sps = timing::estimate(g).samples_per_second();
+    const double folding_sps = timing::estimate(g).samples_per_second_ideal();  // the roofline is the ideal schedule's
     const Roofline r = roofline(g, d, m, g.clock_mhz);
     CHECK(r.samples_per_second >= folding_sps * (1 - 1e-9));
     // With the whole grouper budget forced small, the kNN bound binds.
