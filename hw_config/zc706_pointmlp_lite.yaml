@@ -4,12 +4,19 @@
 # the integer bits of each format, FIFO depths, loop latencies) the choices are ours and
 # documented in docs/hw-config.md: every MVAU is folded to take at most the first
 # grouper's ~557 k cycles a frame, the pipeline's unavoidable bottleneck under the
-# section 8 loop model.
+# section 8 loop model (the ideal schedule; as written, docs/schedules.md).
 name: zc706-pointmlp-lite
 device: xc7z045
 clock_mhz: 100
 model: ../models/pointmlp_lite.yaml
 latency_defaults: latency_defaults.yaml
+# Where cycles come from (docs/schedules.md): `as-written` times the library's loops as the
+# tool builds them (its pragmas and partitions), `ideal` is spec section 8 (every loop at
+# II 1), `report` plays synthesis reports (`calibrate --csynth ... --write-hw`). A stage's
+# `latency:` entry may choose its own. The library's README asks for Vivado HLS.
+schedule: as-written
+hls_tool: vivado-hls-2019.2
+operator_latency: operator_latency.yaml
 
 formats:
   point: ap_fixed<8,2,AP_RND_CONV,AP_SAT>          # input quantizer: coordinates in [-2, 2)
