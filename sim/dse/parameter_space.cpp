@@ -14,7 +14,7 @@ namespace {
 const std::vector<std::string> kLayerFields = {"pe", "simd", "relu_simd", "res_type", "ram_style"};
 const char* kPathsExpected =
     "one of <layer>.pe|simd|relu_simd|res_type|ram_style (a layer, `default`, `*` or `<prefix>.*`), knn.pes, "
-    "clock_mhz, fifo.default_depth, latency.<kind or stage>.ii|depth";
+    "clock_mhz, fifo.default_depth, schedule, hls_tool, latency.<kind or stage>.ii|depth|schedule";
 
 std::string where(const std::string& path) { return "parameter '" + path + "'"; }
 
@@ -66,7 +66,7 @@ std::string parse_choice(const std::string& path, const std::string& value, cons
 
 // A parsed path.
 struct Parsed {
-    enum Kind { Layer, KnnPes, Clock, FifoDefault, Latency } kind = Layer;
+    enum Kind { Layer, KnnPes, Clock, FifoDefault, Latency, Schedule, Tool } kind = Layer;
     std::string key;    // layer name (or wildcard pattern), latency key
     std::string field;  // layer field, ii|depth
 };
@@ -76,12 +76,14 @@ Parsed parse_path(const std::string& path) {
     if (path == "clock_mhz") return {Parsed::Clock, "", ""};
     if (path == "knn.pes") return {Parsed::KnnPes, "", ""};
     if (path == "fifo.default_depth") return {Parsed::FifoDefault, "", ""};
+    if (path == "schedule") return {Parsed::Schedule, "", ""};
+    if (path == "hls_tool") return {Parsed::Tool, "", ""};
     if (path.rfind("latency.", 0) == 0) {
         const auto dot = path.rfind('.');
         const std::string key = path.substr(8, dot > 8 ? dot - 8 : 0);
         const std::string field = path.substr(dot + 1);
-        if (dot <= 8 || key.empty() || (field != "ii" && field != "depth"))
-            bad_path(path, "a latency path is latency.<kind or stage>.ii or latency.<kind or stage>.depth");
+        if (dot <= 8 || key.empty() || (field != "ii" && field != "depth" && field != "schedule"))
+            bad_path(path, "a latency path is latency.<kind or stage>.ii, .depth or .schedule");
         return {Parsed::Latency, key, field};
     }
     const auto dot = path.rfind('.');
@@ -118,9 +120,18 @@ void apply_parsed(graph::HwSpec& hw, const Parsed& p, const std::string& path, c
             }
         }
         return;
+    case Parsed::Schedule:
+        // Every stage, as --schedule: `report` plays the reports there are.
+        hw.force_schedule(graph::parse_schedule(parse_choice(path, value, {"ideal", "as-written", "report"})), std::nullopt);
+        return;
+    case Parsed::Tool:
+        hw.hls_tool = *graph::parse_tool(parse_choice(path, value, {"vivado-hls-2019.2", "vitis-hls-2022.2"}));
+        return;
     case Parsed::Latency: {
         auto& l = hw.latency[p.key];
-        if (p.field == "ii") {
+        if (p.field == "schedule") {
+            l.schedule = graph::parse_schedule(parse_choice(path, value, {"ideal", "as-written", "report"}));
+        } else if (p.field == "ii") {
             if (value == "fold") l.ii = 0;
             else {
                 try {

@@ -76,6 +76,28 @@ TEST_CASE("dse: every parameter path sets its field", "[dse]") {
     CHECK(g.clock_mhz == 150.5);
 }
 
+TEST_CASE("dse: the schedule paths set the source and the tool", "[dse][schedule]") {
+    testsupport::ScratchDir dir("dse-schedule-paths");
+    graph::HwSpec hw = tiny_hw(dir);
+    dse::apply(hw, "latency.s1.group.schedule", "ideal");
+    dse::apply(hw, "hls_tool", "vitis-hls-2022.2");
+    CHECK(hw.latency.at("s1.group").schedule == graph::ScheduleSource::Ideal);
+    CHECK(hw.hls_tool == graph::HlsTool::VitisHls2022_2);
+    graph::BuildOptions b;
+    b.with_weights = false;
+    auto g = graph::build_graph(tiny_model(dir), hw, b);
+    CHECK(g.stages[g.stage_index("s1.group")].latency.schedule == graph::ScheduleSource::Ideal);
+    CHECK(g.stages[g.stage_index("embed")].latency.schedule == graph::ScheduleSource::AsWritten);
+    CHECK(g.stages[g.stage_index("embed")].latency.tool == graph::HlsTool::VitisHls2022_2);
+    // `schedule` is every stage's, over the per-stage choices (as --schedule).
+    dse::apply(hw, "schedule", "ideal");
+    g = graph::build_graph(tiny_model(dir), hw, b);
+    for (const auto& s : g.stages) CHECK(s.latency.schedule == graph::ScheduleSource::Ideal);
+    CHECK_THROWS_WITH(dse::apply(hw, "schedule", "fast"), Catch::Contains("parameter 'schedule'") && Catch::Contains("fast"));
+    CHECK_THROWS_WITH(dse::apply(hw, "hls_tool", "vivado"), Catch::Contains("vivado-hls-2019.2"));
+    CHECK_THROWS_WITH(dse::apply(hw, "latency.mvau.schedule", "fast"), Catch::Contains("as-written"));
+}
+
 TEST_CASE("dse: parameter path errors name the path, the value and what was expected", "[dse]") {
     testsupport::ScratchDir dir("dse-path-errors");
     graph::HwSpec hw = tiny_hw(dir);
