@@ -286,12 +286,13 @@ void print_run_report(std::ostream& o, const RunSummary& s) {
     if (s.sim) {
         const std::uint64_t total = s.sim->end_cycle;
         o << std::left << std::setw(24) << "stage" << std::setw(13) << "kind" << std::right << std::setw(12)
-          << "model/frame" << std::setw(8) << "busy" << std::setw(9) << "stall in" << std::setw(10) << "stall out"
+          << "model/frame" << std::setw(12) << "ideal" << std::setw(8) << "busy" << std::setw(9) << "stall in" << std::setw(10) << "stall out"
           << std::setw(8) << "idle" << std::setw(6) << "II" << std::setw(11) << "overflows" << "\n";
         for (std::size_t i = 0; i < g.stages.size(); ++i) {
             const auto& st = s.sim->stages[i];
             o << std::left << std::setw(24) << st.name << std::setw(13) << st.kind << std::right << std::setw(12)
-              << st.schedule_cycles << std::setw(8) << pct(st.busy, total) << std::setw(9) << pct(st.stall_in, total)
+              << st.schedule_cycles << std::setw(12) << s.estimate.stages[i].cycles_ideal << std::setw(8)
+              << pct(st.busy, total) << std::setw(9) << pct(st.stall_in, total)
               << std::setw(10) << pct(st.stall_out, total) << std::setw(8) << pct(st.idle, total) << std::setw(6)
               << ii_text(g.stages[i].latency) << std::setw(11) << st.counters.total_overflows() << "\n";
         }
