@@ -264,6 +264,7 @@ Timed time_loop(Context& c, const LoopSpec& L, int level) {
     t.iteration_latency = il;
     const auto* rep = reported(c, t.hls_name);
     const bool vanishes = c.ops.trip_one_vanishes && L.trips.size() == 1 && L.trips[0] == 1 && !pipelined;
+    t.vanished = vanishes;
     t.per_entry.assign(sh, 0);
     Timed out{row, std::vector<u64>(sh, 0)};
     for (std::size_t v = 0; v < sh; ++v) {
@@ -286,12 +287,14 @@ Timed time_loop(Context& c, const LoopSpec& L, int level) {
         else if (vanishes) e = il + inner;
         else e = n * il + inner + c.ops.loop_entry_exit;
         if (rep) {
-            // The report's II and iteration latency over this entry's trips (a loop whose trip
-            // count varies is reported as a range); a constant loop takes its Latency whole.
-            e = sh == 1 && rep->latency > 0
-                    ? rep->latency
-                    : (rep->ii > 0 ? (n == 0 ? 0 : (n - 1) * rep->ii + rep->iteration_latency)
-                                   : n * rep->iteration_latency + inner);
+            // A report's loop Latency is the loop's own (its parent's transition into it is
+            // the model's loop_entry_exit); a loop whose trips vary with its parent's index is
+            // reported as a range, so its II (or iteration latency, children included) is
+            // played over this entry's trips.
+            if (sh == 1 && rep->latency > 0) e = rep->latency;
+            else if (rep->ii > 0) e = n == 0 ? 0 : (n - 1) * rep->ii + std::max<u64>(rep->iteration_latency, 1) - 1;
+            else e = n * rep->iteration_latency;
+            e += c.ops.loop_entry_exit;
         }
         t.per_entry[v] = e;
         out.ideal[v] = (L.ideal_trips_at(v) + n * L.ideal_per_iteration) * c.ideal_ii + inner_ideal;

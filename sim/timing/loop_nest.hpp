@@ -101,6 +101,7 @@ struct LoopTiming {
     std::vector<std::uint64_t> per_entry;  // cycles of one entry by parent iteration (size 1 if constant)
     std::vector<std::uint64_t> per_entry_ideal;
     bool from_report = false;
+    bool vanished = false;  // a top-level loop of constant trip count 1: HLS reports no loop
     std::vector<std::string> notes;
 };
 
