@@ -2,17 +2,29 @@
 // csynth.xml reports of single modules and prints, per module, the model's relative error
 // before and after (sim/resources/calibrate.hpp, docs/calibrate.md). With --out, writes the
 // model file with only the fitted values changed.
+// With --write-hw OUT.yaml instead: matches each report's top module to a stage of the graph
+// of --hw and writes a hw config (base: --hw) whose matched stages take `schedule: report`
+// with the reports' (and --cosim reports') numbers (session/schedule_calibration.hpp,
+// docs/calibrate.md "Schedules from synthesis reports").
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
+#include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include "app/command.hpp"
+#include "graph/hw_spec.hpp"
 #include "resources/calibrate.hpp"
 #include "resources/resources.hpp"
+#include "session/pipeline_setup.hpp"
+#include "session/schedule_calibration.hpp"
+#include "timing/estimate.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
@@ -24,7 +36,142 @@ struct CalibrateOptions {
     std::string csynth;
     std::string model_file;
     std::string out;
+    // Schedules (--write-hw)
+    std::string write_hw, hw;
+    std::vector<std::string> cosim, maps;
 };
+
+namespace fs = std::filesystem;
+
+std::string utc_now() {
+    const std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char b[32];
+    std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return b;
+}
+
+std::string path_from(const std::string& path, const fs::path& dir) { return session::config_path(path, dir.string()); }
+
+// Removes the file unless released (the check copy of OUT when anything fails).
+struct RemoveUnlessReleased {
+    std::string path;
+    ~RemoveUnlessReleased() {
+        if (!path.empty()) std::remove(path.c_str());
+    }
+};
+
+int run_calibrate_schedules(const CalibrateOptions& o) {
+    if (!o.out.empty() || !o.model_file.empty())
+        throw InputError("--write-hw: writes schedules only; fit the resource model (--out, --model-file) in a "
+                         "separate `calibrate --csynth DIR` run");
+    const std::string in = o.hw.empty() ? graph::default_hw_path() : o.hw;
+    session::PipelineOptions before_opts;
+    before_opts.hw = in;
+    const graph::Graph g = session::build_pipeline(before_opts);
+    const timing::Estimate before = timing::estimate(g);
+
+    const fs::path out_abs = fs::absolute(o.write_hw).lexically_normal();
+    const fs::path out_dir = out_abs.parent_path();
+    session::ScheduleCalibrationOptions so;
+    so.csynth_dir = o.csynth;
+    so.cosim = o.cosim;
+    so.maps = o.maps;
+    so.relative_to = out_dir.string();
+    const session::ScheduleCalibration c = session::calibrate_schedules(g, so);
+
+    std::set<std::string> tools;
+    for (const auto& s : c.stages)
+        tools.insert((s.schedule.tool.empty() ? std::string("tool not stated") : s.schedule.tool) +
+                     (s.schedule.version.empty() ? std::string() : " " + s.schedule.version));
+    std::string tool_list;
+    for (const auto& t : tools) tool_list += (tool_list.empty() ? "" : ", ") + t;
+    std::vector<std::string> header = {
+        "Stage schedules from HLS synthesis reports: `hls4pc-sim calibrate --csynth " + o.csynth + " --write-hw " +
+            o.write_hw + "` (docs/calibrate.md, \"Schedules from synthesis reports\").",
+        "Written " + utc_now() + " from " + std::to_string(c.csynth_files.size()) + " csynth report(s) under " +
+            o.csynth + (o.cosim.empty() ? std::string() : " and " + std::to_string(o.cosim.size()) + " cosim report(s)") +
+            "; " + std::to_string(c.stages.size()) + " of " + std::to_string(g.stages.size()) + " stages matched.",
+        "Tools: " + (tool_list.empty() ? std::string("none") : tool_list) + ".",
+    };
+    for (const auto& s : c.stages)
+        header.push_back("  " + s.stage + " <- " + s.schedule.module + " (" + (s.csynth_file.empty() ? "" : s.csynth_file) +
+                         (s.cosim_file.empty() ? "" : (s.csynth_file.empty() ? "" : ", ") + s.cosim_file) + ")");
+    // The model must name its loops as the reports do: their tool, when it is not the base's.
+    bool mixed = false;
+    const auto rtool = session::reports_tool(c, &mixed);
+    const graph::HlsTool in_tool = g.stages.empty() ? graph::HlsTool::VivadoHls2019_2 : g.stages.front().latency.tool;
+    std::optional<graph::HlsTool> set_tool;
+    if (mixed)
+        spdlog::warn("the reports come from both Vivado HLS and Vitis HLS; loops are named as {} (the base config's "
+                     "hls_tool): a report's loops named the other way are timed by the model",
+                     graph::tool_title(in_tool));
+    else if (rtool && *rtool != in_tool) {
+        set_tool = rtool;
+        header.push_back(std::string("hls_tool: ") + graph::tool_name(*rtool) + ", the reports' tool (the base's is " +
+                         graph::tool_name(in_tool) + "), so the model's loops carry the reports' loop names.");
+    }
+    header.push_back("Stages not listed under latency: keep the base config's schedule. Play: hls4pc-sim estimate --hw " +
+                     o.write_hw);
+    const std::string text = session::calibrated_hw_yaml(c, path_from(in, out_dir), header, set_tool);
+
+    // Written beside OUT, read back and built before it takes OUT's name.
+    const std::string check = out_abs.string() + ".check." + std::to_string(::getpid());
+    RemoveUnlessReleased guard{check};
+    {
+        std::ofstream f(check, std::ios::binary | std::ios::trunc);
+        if (!f) throw InputError("--write-hw " + o.write_hw + ": cannot create the file (" + out_dir.string() + ")");
+        f << text;
+        f.flush();
+        if (!f) throw InputError("--write-hw " + o.write_hw + ": write failed");
+    }
+    timing::Estimate after;
+    try {
+        session::PipelineOptions after_opts;
+        after_opts.hw = check;
+        const graph::Graph g2 = session::build_pipeline(after_opts);
+        after = timing::estimate(g2);
+    } catch (const InputError& e) {
+        throw InputError("--write-hw " + o.write_hw + ": the config as written does not load (" + e.what() + ")");
+    }
+    if (std::rename(check.c_str(), out_abs.c_str()) != 0)
+        throw InputError("--write-hw " + o.write_hw + ": cannot move the finished file into place");
+    guard.path.clear();
+
+    auto& out = std::cout;
+    out << "calibrate: " << c.stages.size() << " of " << g.stages.size() << " stages matched from "
+        << c.csynth_files.size() << " csynth report(s) under " << o.csynth;
+    if (!o.cosim.empty()) out << " and " << o.cosim.size() << " cosim report(s)";
+    out << "; base " << in << "\n\n";
+    out << "stage                module                   report                                   tool               "
+           "as-written    report\n";
+    for (const auto& s : c.stages) {
+        const int i = g.stage_index(s.stage);
+        const std::string file = s.csynth_file.empty() ? s.cosim_file : s.csynth_file;
+        const std::string tool = s.schedule.tool + (s.schedule.version.empty() ? "" : " " + s.schedule.version);
+        char line[512];
+        std::snprintf(line, sizeof line, "%-20s %-24s %-40s %-18s %10llu %10llu%s\n", s.stage.c_str(),
+                      s.schedule.module.substr(0, 24).c_str(), fs::path(file).filename().string().substr(0, 40).c_str(),
+                      tool.c_str(), (unsigned long long)before.stages[(std::size_t)i].cycles_per_frame,
+                      (unsigned long long)after.stages[(std::size_t)i].cycles_per_frame,
+                      s.cosim_file.empty() ? "" : "  (cosim)");
+        out << line;
+    }
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "\nsamples/s %.1f -> %.1f (cycles a frame %llu -> %llu, bottleneck %s -> %s)\n",
+                  before.samples_per_second(), after.samples_per_second(), (unsigned long long)before.cycles_per_frame,
+                  (unsigned long long)after.cycles_per_frame, before.bottleneck.c_str(), after.bottleneck.c_str());
+    out << line;
+    if (set_tool)
+        out << "\nhls_tool: " << graph::tool_name(*set_tool) << " (the reports' tool; the base config's is "
+            << graph::tool_name(in_tool) << ")\n";
+    for (const auto& w : c.warnings) out << "warning: " << w << "\n";
+    out << "\nwrote " << o.write_hw << " (base " << path_from(in, out_dir) << "); hls4pc-sim estimate --hw " << o.write_hw
+        << " plays it\n";
+    return 0;
+}
 
 std::string rel(double est, double meas) {
     char b[32];
@@ -115,7 +262,24 @@ void add_calibrate_command(CLI::App& parent, CommandRun& run) {
     cmd->add_option("--csynth", o->csynth, "directory searched recursively for csynth.xml / *_csynth.xml")->required();
     cmd->add_option("--model-file", o->model_file, "resource model to start from (default hw_config/resource_model.yaml)");
     cmd->add_option("--out", o->out, "write the updated resource model here");
-    cmd->callback([o, &run] { run = [o] { return run_calibrate(*o); }; });
+    cmd->add_option("--write-hw", o->write_hw,
+                    "instead of fitting resources: write a hw config (base: --hw) whose stages take their schedule "
+                    "from the reports (schedule: report); estimate --hw OUT plays it");
+    cmd->add_option("--hw", o->hw, "with --write-hw: the hw config whose stages the reports are matched to "
+                                   "(default hw_config/zc706_pointmlp_lite.yaml)");
+    cmd->add_option("--cosim", o->cosim, "with --write-hw: a <top>_cosim.rpt whose measured latency/interval the "
+                                         "stage takes (repeatable)");
+    cmd->add_option("--map", o->maps, "with --write-hw: MODULE=STAGE, the stage a report's module is (repeatable; "
+                                      "default: the stage named like the module, '.' as '_', an optional _top)");
+    cmd->callback([o, &run] {
+        run = [o] {
+            if (!o->write_hw.empty()) return run_calibrate_schedules(*o);
+            if (!o->hw.empty() || !o->cosim.empty() || !o->maps.empty())
+                throw InputError(std::string(!o->hw.empty() ? "--hw" : !o->cosim.empty() ? "--cosim" : "--map") +
+                                 ": only with --write-hw (matching reports to stages for schedules)");
+            return run_calibrate(*o);
+        };
+    });
 }
 
 }  // namespace hls4pc::app

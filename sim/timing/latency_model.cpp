@@ -50,7 +50,11 @@ FrameSchedule LatencyModel::schedule(const graph::StageNode& n) const {
     } else {
         f = frame(n, loops, false);
         finish_frame(f, loops, false, n);
-        if (n.latency.schedule == graph::ScheduleSource::Report && n.latency.report) apply_report_total(f, *n.latency.report);
+        if (n.latency.schedule == graph::ScheduleSource::Report && n.latency.report) {
+            bool from_report = false;
+            for (const auto& t : loops.loops) from_report = from_report || t.from_report;
+            apply_report_total(f, *n.latency.report, from_report);
+        }
     }
     f.source = n.latency.schedule;
     if (n.latency.report_missing) f.notes.push_back("no synthesis report for this stage: timed as written");
@@ -115,7 +119,7 @@ void finish_frame(FrameSchedule& f, const LoopSchedule& loops, bool ideal, const
     f.fill_cycles = loops.cycles - f.busy_cycles();
 }
 
-void apply_report_total(FrameSchedule& f, const graph::ReportedSchedule& r) {
+void apply_report_total(FrameSchedule& f, const graph::ReportedSchedule& r, bool loops_from_report) {
     // The module's own figure rules: a measured (cosim) interval first, then the report's
     // interval, then its latency; the loops' steps keep their shape, the difference is idle
     // time at the end of the frame.
@@ -129,6 +133,19 @@ void apply_report_total(FrameSchedule& f, const graph::ReportedSchedule& r) {
         f.notes.push_back("module " + r.module + ": " + std::to_string(*total) + " cycles a frame from " +
                           (r.cosim_interval ? r.cosim_file + " (cosim interval)" : r.file) + ", " +
                           std::to_string(*total - busy) + " beyond its loops'");
+    } else if (*total < busy && !loops_from_report) {
+        // No loop of the report is one of the model's: its total is all there is of the module.
+        // The steps shrink in proportion (their tokens kept), what rounding leaves goes to the fill.
+        const auto scale = [&](std::uint64_t c) {
+            return (std::uint64_t)((unsigned __int128)c * *total / busy);
+        };
+        for (auto& ph : f.phases)
+            for (auto& st : ph.body) st.cycles = scale(st.cycles);
+        f.fill_cycles = scale(f.fill_cycles);
+        f.fill_cycles += *total - f.busy_cycles();
+        f.notes.push_back("module " + r.module + ": " + std::to_string(*total) + " cycles a frame from " +
+                          (r.cosim_interval ? r.cosim_file + " (cosim interval)" : r.file) +
+                          " replace the model's loops' " + std::to_string(busy) + " (no loop of the report is one of the model's)");
     } else if (*total < busy) {
         f.notes.push_back("module " + r.module + ": the report's " + std::to_string(*total) +
                           " cycles are below its loops' sum " + std::to_string(busy) +

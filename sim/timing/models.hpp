@@ -21,7 +21,9 @@ std::unique_ptr<LatencyModel> make_label_select_latency();
 // what its loops take beyond its steps (depths, loop entry and exit).
 void finish_frame(FrameSchedule& f, const LoopSchedule& loops, bool ideal, const graph::StageNode& n);
 // `schedule: report`: the module's reported (or measured) cycles a frame, over its loops'.
-void apply_report_total(FrameSchedule& f, const graph::ReportedSchedule& r);
+// `loops_from_report`: some loop of the stage took the report's numbers (else a total below
+// the model's loops replaces them: the report is the only figure of the module).
+void apply_report_total(FrameSchedule& f, const graph::ReportedSchedule& r, bool loops_from_report = true);
 
 // A loop's cycles a frame in the column asked for.
 inline std::uint64_t column(const LoopSchedule& s, const std::string& loop, bool ideal) {

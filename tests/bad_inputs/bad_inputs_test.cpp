@@ -349,7 +349,8 @@ int run_corpus_file(const std::string& file_name) {
 // The corpus files and the readers they exercise; a new file must be added here (checked below).
 const std::vector<std::string> kCorpusFiles = {"hex_dump.json",  "format.json",       "config.json",
                                                "stage_params.json", "dataset.json",  "weights.json",
-                                               "npz.json",       "command_line.json", "dump_dirs.json"};
+                                               "npz.json",       "command_line.json", "dump_dirs.json",
+                                               "hls_reports.json"};
 
 }  // namespace
 
@@ -375,3 +376,4 @@ TEST_CASE("bad inputs: HDF5 weights files", "[bad_inputs]") { CHECK(run_corpus_f
 TEST_CASE("bad inputs: npz import", "[bad_inputs]") { run_corpus_file("npz.json"); }
 TEST_CASE("bad inputs: command-line values", "[bad_inputs]") { CHECK(run_corpus_file("command_line.json") > 0); }
 TEST_CASE("bad inputs: dump directories and export outputs", "[bad_inputs]") { CHECK(run_corpus_file("dump_dirs.json") > 0); }
+TEST_CASE("bad inputs: synthesis reports (calibrate --write-hw)", "[bad_inputs]") { CHECK(run_corpus_file("hls_reports.json") > 0); }
