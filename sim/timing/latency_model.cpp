@@ -133,8 +133,9 @@ void apply_report_total(FrameSchedule& f, const graph::ReportedSchedule& r, bool
         f.notes.push_back("module " + r.module + ": " + std::to_string(*total) + " cycles a frame from " +
                           (r.cosim_interval ? r.cosim_file + " (cosim interval)" : r.file) + ", " +
                           std::to_string(*total - busy) + " beyond its loops'");
-    } else if (*total < busy && !loops_from_report) {
-        // No loop of the report is one of the model's: its total is all there is of the module.
+    } else if (*total < busy && (!loops_from_report || r.cosim_interval)) {
+        // No loop of the report is one of the model's, or the interval was measured (cosim):
+        // that total is the module's.
         // The steps shrink in proportion (their tokens kept), what rounding leaves goes to the fill.
         const auto scale = [&](std::uint64_t c) {
             return (std::uint64_t)((unsigned __int128)c * *total / busy);
@@ -145,7 +146,8 @@ void apply_report_total(FrameSchedule& f, const graph::ReportedSchedule& r, bool
         f.fill_cycles += *total - f.busy_cycles();
         f.notes.push_back("module " + r.module + ": " + std::to_string(*total) + " cycles a frame from " +
                           (r.cosim_interval ? r.cosim_file + " (cosim interval)" : r.file) +
-                          " replace the model's loops' " + std::to_string(busy) + " (no loop of the report is one of the model's)");
+                          " replace the model's loops' " + std::to_string(busy) +
+                          (r.cosim_interval ? " (measured)" : " (no loop of the report is one of the model's)"));
     } else if (*total < busy) {
         f.notes.push_back("module " + r.module + ": the report's " + std::to_string(*total) +
                           " cycles are below its loops' sum " + std::to_string(busy) +
