@@ -19,6 +19,7 @@ add_library(hls4pc-fuzzlib STATIC
   ${CMAKE_SOURCE_DIR}/sim/io/hdf5_errors.cpp
   ${CMAKE_SOURCE_DIR}/sim/graph/model_spec.cpp
   ${CMAKE_SOURCE_DIR}/sim/graph/hw_spec.cpp
+  ${CMAKE_SOURCE_DIR}/sim/graph/schedule.cpp
   ${CMAKE_SOURCE_DIR}/sim/kernels/lfsr.cpp)
 target_include_directories(hls4pc-fuzzlib PUBLIC ${CMAKE_SOURCE_DIR}/sim)
 target_compile_definitions(hls4pc-fuzzlib PUBLIC HLS4PC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
