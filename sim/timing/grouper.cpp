@@ -14,23 +14,6 @@
 namespace hls4pc::timing {
 namespace {
 
-int log2_ceil(std::uint64_t v) {
-    int l = 0;
-    while ((1ull << l) < v) ++l;
-    return l;
-}
-
-LoopSpec loop(const std::string& name, const std::string& hls, int line, const std::string& code,
-              std::vector<std::uint64_t> trips, std::vector<std::uint64_t> ideal) {
-    LoopSpec l;
-    l.name = name;
-    l.hls_name = hls;
-    l.line = line;
-    l.code = code;
-    l.trips = std::move(trips);
-    l.ideal_trips = std::move(ideal);
-    return l;
-}
 
 class GrouperLatency final : public LatencyModel {
 public:
@@ -100,18 +83,18 @@ private:
                     {"idxs", Partition::Block, X, "ARRAY_PARTITION variable=idxs cyclic factor=PEs"}};
         k.arrays[3].remedy = "ARRAY_PARTITION variable=sampled_idx cyclic factor=PEs";
 
-        LoopSpec read = loop("read", "Loop 1", 311, "urs.hpp:311 for (i < N) UNROLL factor=PEs: pts[i] = in_strm.read(); emb_buf[i] = emb_strm.read()",
+        LoopSpec read = loop_spec("read", "Loop 1", 311, "urs.hpp:311 for (i < N) UNROLL factor=PEs: pts[i] = in_strm.read(); emb_buf[i] = emb_strm.read()",
                              {ceil_div(N, X)}, {N});
         read.streams = {{"in_strm", x}, {"emb_strm", x}};
         read.writes = {{"pts", x}, {"emb_buf", x}};
 
-        LoopSpec init = loop("init", "Loop 2", 319, "urs.hpp:319 for (i < N) UNROLL factor=PEs: idx_array[i] = i", {ceil_div(N, X)}, {N});
+        LoopSpec init = loop_spec("init", "Loop 2", 319, "urs.hpp:319 for (i < N) UNROLL factor=PEs: idx_array[i] = i", {ceil_div(N, X)}, {N});
         init.writes = {{"idx_array", x}};
         init.body = {{"compare", 16}};  // the register write's index decode
 
         // The X copies' divisors depend only on the LFSR (one divider latency, in parallel);
         // their swaps depend on each other through idx_array: X (add, N:1 mux) in series.
-        LoopSpec shuffle = loop("shuffle", "Loop 3", 325,
+        LoopSpec shuffle = loop_spec("shuffle", "Loop 3", 325,
                                 "urs.hpp:325 for (i < N-1) UNROLL factor=PEs: rand = seed % (N-i); swap idx_array[i], idx_array[i+rand]",
                                 {ceil_div(N - 1, X)}, {N - 1});
         shuffle.reads = {{"idx_array", 2 * x, Index::Dynamic}};
@@ -119,13 +102,13 @@ private:
         shuffle.body = {{"urem", 16}, {"add", 16, x}, {"mux_level", 16, (std::uint32_t)(idx_mux * (int)x)}};
         shuffle.recurrence = {{"add", 16, x}, {"mux_level", 16, (std::uint32_t)(idx_mux * (int)x)}};
 
-        LoopSpec sample = loop("sample", "Loop 4", 335, "urs.hpp:335 for (i < G) UNROLL factor=PEs: sampled_idx[i] = idx_array[i]",
+        LoopSpec sample = loop_spec("sample", "Loop 4", 335, "urs.hpp:335 for (i < G) UNROLL factor=PEs: sampled_idx[i] = idx_array[i]",
                                {ceil_div(G, X)}, {0});
         sample.reads = {{"idx_array", x, Index::Dynamic}};
         sample.writes = {{"sampled_idx", x}};
         sample.body = {{"mux_level", 16, (std::uint32_t)idx_mux}};
 
-        LoopSpec dist = loop("dist", "Loop 5.1", 349,
+        LoopSpec dist = loop_spec("dist", "Loop 5.1", 349,
                              "urs.hpp:349 for (i < N) UNROLL factor=PEs: dists[i] = dx*dx + dy*dy + dz*dz; idxs[i] = i",
                              {ceil_div(N, X)}, {ceil_div(N, X)});
         dist.reads = {{"pts", x}};
@@ -134,29 +117,28 @@ private:
 
         std::vector<std::uint64_t> scan_trips;
         for (std::uint64_t kk = 0; kk < K; ++kk) scan_trips.push_back(ceil_div(N - std::min(N, kk), X));
-        LoopSpec scan = loop("scan", "Loop 5.2.1", 361,
+        LoopSpec scan = loop_spec("scan", "Loop 5.2.1", 361,
                              "urs.hpp:361 for (i = k; i < N) UNROLL factor=PEs: if (dists[i] < best) best = dists[i], bidx = i",
                              scan_trips, scan_trips);
         scan.reads = {{"dists", x}};
         scan.body = {{"compare", acc, x}, {"select", acc, x}};
         scan.recurrence = scan.body;
 
-        LoopSpec select = loop("select", "Loop 5.2", 358, "urs.hpp:358 for (k < S) { scan; swap dists/idxs [k] and [bidx] }", {K}, {0});
+        LoopSpec select = loop_spec("select", "Loop 5.2", 358, "urs.hpp:358 for (k < S) { scan; swap dists/idxs [k] and [bidx] }", {K}, {0});
         select.reads = {{"dists", 2, Index::Dynamic}, {"idxs", 2, Index::Dynamic}};
         select.writes = {{"dists", 2, Index::Dynamic}, {"idxs", 2, Index::Dynamic}};
         select.children = {scan};
 
         // X neighbour indices from one idxs bank, then their features from emb_buf (a
         // dependent read, any bank), then X stream writes.
-        LoopSpec emit = loop("emit", "Loop 5.3", 379,
+        LoopSpec emit = loop_spec("emit", "Loop 5.3", 379,
                              "urs.hpp:379 for (k < S) UNROLL factor=PEs: new_pts_strm.write([emb_buf[idxs[k]], center_emb])",
-                             {ceil_div(K, X)}, {0});
-        emit.ideal_trips = {K};
+                             {ceil_div(K, X)}, {K});
         emit.reads = {{"idxs", x}, {"emb_buf", x, Index::Dynamic}};
         emit.streams = {{"new_pts_strm", x}};
         emit.body = {{"mem_read", 32}, {"mux_level", 32, (std::uint32_t)log2_ceil(X)}};
 
-        LoopSpec group = loop("group", "Loop 5", 340,
+        LoopSpec group = loop_spec("group", "Loop 5", 340,
                               "urs.hpp:340 for (s < G) { center = pts[sampled_idx[s]]; dist; select; new_xyz_strm.write(center); emit }",
                               {G}, {0});
         group.reads = {{"sampled_idx", 1, Index::Dynamic}, {"pts", 1, Index::Dynamic}, {"emb_buf", 1, Index::Dynamic}};
@@ -183,14 +165,14 @@ private:
         std::uint64_t select = 0;
         if (c.sort == kernels::KnnSort::Selection)
             for (std::uint64_t kk = 0; kk < K; ++kk) select += ceil_div(N - std::min(N, kk), X);
-        LoopSpec read = piped(loop("read", "Loop 1", 0, "section 8: N points, one a cycle", {N}, {N}));
+        LoopSpec read = piped(loop_spec("read", "Loop 1", 0, "section 8: N points, one a cycle", {N}, {N}));
         read.streams = {{"in_strm", 1}, {"emb_strm", 1}};
-        LoopSpec init = piped(loop("init", "Loop 2", 0, "section 8: sampling", {sampling}, {sampling}));
-        LoopSpec dist = piped(loop("dist", "Loop 3.1", 0, "section 8: ceil(N/X) distance cycles", {ceil_div(N, X) + select},
+        LoopSpec init = piped(loop_spec("init", "Loop 2", 0, "section 8: sampling", {sampling}, {sampling}));
+        LoopSpec dist = piped(loop_spec("dist", "Loop 3.1", 0, "section 8: ceil(N/X) distance cycles", {ceil_div(N, X) + select},
                                    {ceil_div(N, X) + select}));
-        LoopSpec emit = piped(loop("emit", "Loop 3.2", 0, "section 8: K vectors, one a cycle", {K}, {K}));
+        LoopSpec emit = piped(loop_spec("emit", "Loop 3.2", 0, "section 8: K vectors, one a cycle", {K}, {K}));
         emit.streams = {{"new_pts_strm", 1}};
-        LoopSpec group = loop("group", "Loop 3", 0, "section 8: per group", {G}, {0});
+        LoopSpec group = loop_spec("group", "Loop 3", 0, "section 8: per group", {G}, {0});
         group.children = {dist, emit};
         k.loops = {read, init, group};
         return k;

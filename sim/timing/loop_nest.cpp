@@ -61,7 +61,7 @@ struct Context {
     u64 ideal_ii;
     double usable_ns;
     std::vector<LoopTiming>* out;
-    int vitis_counter = 0;
+    int loop_ordinal = 0;  // loops met so far, depth first (Vitis HLS's loop names)
 };
 
 const ArraySpec& array(const Context& c, const std::string& name) {
@@ -154,8 +154,7 @@ u64 stream_cycles(const LoopSpec& L, std::string* which = nullptr) {
 }
 
 // One iteration's latency without its child loops.
-u64 body_latency(const Context& c, const LoopSpec& L) {
-    const PortUse p = ports(c, L);
+u64 body_latency(const Context& c, const LoopSpec& L, const PortUse& p) {
     const u64 read_phase = p.read_cycles == 0 ? 0 : p.read_cycles - 1 + (p.bram_read ? c.ops.cycles("mem_read", 32) : 0);
     const u64 compute = chain_cycles(c, L.body);
     return std::max<u64>({1, stream_cycles(L), read_phase + compute + p.write_cycles});
@@ -168,10 +167,10 @@ bool auto_pipelined(const Context& c, const LoopSpec& L) {
     return L.max_trips() >= t.auto_pipeline_min_trip_count;
 }
 
-std::string vitis_name(Context& c, const LoopSpec& L, int line) {
-    ++c.vitis_counter;
+// Vitis HLS names an unlabeled loop after its line and its ordinal in the function.
+std::string vitis_name(const LoopSpec& L, int ordinal) {
     if (L.hls_name.rfind("Loop ", 0) != 0) return L.hls_name;  // a label: both tools keep it
-    return "VITIS_LOOP_" + std::to_string(line) + "_" + std::to_string(c.vitis_counter);
+    return "VITIS_LOOP_" + std::to_string(L.line) + "_" + std::to_string(ordinal);
 }
 
 const graph::ReportedLoop* reported(const Context& c, const std::string& hls_name) {
@@ -182,27 +181,23 @@ const graph::ReportedLoop* reported(const Context& c, const std::string& hls_nam
 std::size_t shape(const LoopSpec& L) { return std::max<std::size_t>(1, std::max(L.trips.size(), L.ideal_trips.size())); }
 
 // Bottom-up: one entry's cycles (written and ideal) by the parent's iteration index, for L
-// and its subtree; rows appended depth first. A loop whose trips vary with its parent's index
-// needs a parent of constant trips, and holds only loops of constant trips.
-struct Timed {
-    std::size_t row;
-    std::vector<u64> ideal;  // one entry's ideal cycles by parent iteration
-};
-
-Timed time_loop(Context& c, const LoopSpec& L, int level) {
+// and its subtree; rows appended depth first, L's index returned. A loop whose trips vary
+// with its parent's index needs a parent of constant trips, and holds only loops of
+// constant trips.
+std::size_t time_loop(Context& c, const LoopSpec& L, int level) {
     const std::size_t row = c.out->size();
     c.out->push_back({});
     {
         LoopTiming& t = (*c.out)[row];
         t.name = L.name;
-        t.hls_name = c.l.tool == graph::HlsTool::VitisHls2022_2 ? vitis_name(c, L, L.line) : L.hls_name;
-        if (c.l.tool != graph::HlsTool::VitisHls2022_2) ++c.vitis_counter;
+        ++c.loop_ordinal;
+        t.hls_name = c.l.tool == graph::HlsTool::VitisHls2022_2 ? vitis_name(L, c.loop_ordinal) : L.hls_name;
         t.code = L.code;
         t.level = level;
         t.trip_count = L.max_trips();
     }
     const std::size_t sh = shape(L);
-    std::vector<Timed> kids;
+    std::vector<std::size_t> kids;  // the children's rows
     for (const auto& ch : L.children) {
         if (sh > 1 && shape(ch) > 1)
             throw std::logic_error(c.k.function + ": loop '" + ch.name + "' varies inside the varying loop '" + L.name + "'");
@@ -230,25 +225,21 @@ Timed time_loop(Context& c, const LoopSpec& L, int level) {
         t.pipelined_reason = "no PIPELINE pragma; trip count " + std::to_string(L.max_trips()) + " < " +
                              std::to_string(tool.auto_pipeline_min_trip_count) + " (" + graph::tool_title(c.l.tool) +
                              "'s automatic pipelining)";
-    u64 ii = 0;
-    {
-        const PortUse p = ports(c, L);
-        double rec_delay = 0;
-        const u64 rii = std::max<u64>(1, chain_cycles(c, L.recurrence, &rec_delay));
-        // Pipelining a loop that holds loops unrolls them: no II to promise for it here.
-        if (L.children.empty()) {
-            t.unbanked_ii = std::max({L.pragma_ii, stream_cycles(L), rii});
-            t.pipeline_ii = std::max(t.unbanked_ii, p.ii);
-            if (p.ii > t.unbanked_ii) t.port_bound = p.reason, t.port_remedy = p.remedy;
-        }
+    // The II bounds, once: what PIPELINE reaches (pipelined or not) and what it did.
+    const PortUse p = ports(c, L);
+    std::string stream;
+    const u64 sii = stream_cycles(L, &stream);
+    double rec_delay = 0;
+    const u64 rii = std::max<u64>(1, chain_cycles(c, L.recurrence, &rec_delay));
+    // Pipelining a loop that holds loops unrolls them: no II to promise for it here.
+    if (L.children.empty()) {
+        t.unbanked_ii = std::max({L.pragma_ii, sii, rii});
+        t.pipeline_ii = std::max(t.unbanked_ii, p.ii);
+        if (p.ii > t.unbanked_ii) t.port_bound = p.reason, t.port_remedy = p.remedy;
     }
+    u64 ii = 0;
     if (pipelined) {
         if (!L.children.empty()) throw std::logic_error(c.k.function + ": pipelined loop '" + L.name + "' holds loops");
-        const PortUse p = ports(c, L);
-        std::string stream;
-        const u64 sii = stream_cycles(L, &stream);
-        double rec_delay = 0;
-        const u64 rii = std::max<u64>(1, chain_cycles(c, L.recurrence, &rec_delay));
         ii = L.pragma_ii;
         t.ii_reason = L.pipeline_pragma ? "the pragma's II" : "the tool's target II 1";
         if (p.ii > ii) ii = p.ii, t.ii_reason = p.reason;
@@ -261,7 +252,7 @@ Timed time_loop(Context& c, const LoopSpec& L, int level) {
             t.ii_reason = b;
         }
     }
-    const u64 il = body_latency(c, L);
+    const u64 il = body_latency(c, L, p);
     t.pipelined = pipelined;
     t.ii = ii;
     t.iteration_latency = il;
@@ -269,17 +260,17 @@ Timed time_loop(Context& c, const LoopSpec& L, int level) {
     const bool vanishes = c.ops.trip_one_vanishes && L.trips.size() == 1 && L.trips[0] == 1 && !pipelined;
     t.vanished = vanishes;
     t.per_entry.assign(sh, 0);
-    Timed out{row, std::vector<u64>(sh, 0)};
+    t.per_entry_ideal.assign(sh, 0);
     for (std::size_t v = 0; v < sh; ++v) {
         const u64 n = L.trips_at(v);
         u64 inner = 0, inner_ideal = 0;  // the children over this entry's n iterations
-        for (std::size_t ci = 0; ci < kids.size(); ++ci) {
-            const LoopTiming& ct = (*c.out)[kids[ci].row];
+        for (const std::size_t k : kids) {
+            const LoopTiming& ct = (*c.out)[k];
             if (ct.per_entry.size() == 1) {
                 inner += n * ct.per_entry[0];
-                inner_ideal += n * kids[ci].ideal[0];
+                inner_ideal += n * ct.per_entry_ideal[0];
             } else {
-                for (u64 i = 0; i < n; ++i) inner += ct.per_entry[i], inner_ideal += kids[ci].ideal[i];
+                for (u64 i = 0; i < n; ++i) inner += ct.per_entry[i], inner_ideal += ct.per_entry_ideal[i];
             }
         }
         u64 e;
@@ -300,9 +291,8 @@ Timed time_loop(Context& c, const LoopSpec& L, int level) {
             e += c.ops.loop_entry_exit;
         }
         t.per_entry[v] = e;
-        out.ideal[v] = (L.ideal_trips_at(v) + n * L.ideal_per_iteration) * c.ideal_ii + inner_ideal;
+        t.per_entry_ideal[v] = (L.ideal_trips_at(v) + n * L.ideal_per_iteration) * c.ideal_ii + inner_ideal;
     }
-    t.per_entry_ideal = out.ideal;
     if (rep) {
         t.from_report = true;
         t.pipelined = rep->ii > 0;
@@ -312,7 +302,7 @@ Timed time_loop(Context& c, const LoopSpec& L, int level) {
         t.ii_reason = "from " + c.l.report->file;
         t.pipelined_reason = "the report";
     }
-    return out;
+    return row;
 }
 
 // Top-down: a frame's entries and cycles. `rounds`: how often the loop's whole range of

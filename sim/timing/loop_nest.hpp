@@ -23,6 +23,8 @@ enum class Partition { None, Block, Cyclic, Complete };
 
 // An array of the kernel and its ARRAY_PARTITION (factor: banks for block/cyclic).
 struct ArraySpec {
+    ArraySpec(std::string n, Partition p = Partition::None, std::uint64_t f = 1, std::string r = "")
+        : name(std::move(n)), partition(p), factor(f), remedy(std::move(r)) {}
     std::string name;
     Partition partition = Partition::None;
     std::uint64_t factor = 1;

@@ -44,6 +44,12 @@ void spread(std::vector<Step>& body, std::uint64_t tokens, std::uint64_t cycles,
 // `inputs` ports and writes one on `outputs` ports, words x (cycles an iteration) each.
 FrameSchedule one_loop_frame(const graph::StageNode& n, const LoopSchedule& s, const std::string& loop,
                              std::uint64_t words, int inputs, int outputs, bool ideal, std::uint64_t ideal_ii);
+// A loop as a kernel writes it: names, source line and text, trips a entry and section 8's
+// iterations (one value, or one per parent iteration); pragmas and accesses set after.
+LoopSpec loop_spec(const std::string& name, const std::string& hls_name, int line, const std::string& code,
+                   std::vector<std::uint64_t> trips, std::vector<std::uint64_t> ideal_trips);
+int log2_ceil(std::uint64_t v);  // levels of a v:1 mux; 0 for v <= 1
+
 // Its loop: PIPELINE II=1 over pixels x words (the simulator's own stages, FINN's style).
 LoopSpec pipelined_loop(const std::string& name, const std::string& hls_name, const std::string& code,
                         std::uint64_t trips, std::vector<std::pair<std::string, std::uint32_t>> streams,

@@ -14,11 +14,6 @@
 namespace hls4pc::timing {
 namespace {
 
-int log2_ceil(std::uint64_t v) {
-    int l = 0;
-    while ((1ull << l) < v) ++l;
-    return l;
-}
 
 class MvauLatency final : public LatencyModel {
 public:
@@ -82,64 +77,28 @@ private:
         k.arrays = {{"macRegisters", Partition::Cyclic, (std::uint64_t)c.pe},
                     {"weightMem", Partition::Cyclic, (std::uint64_t)c.simd},
                     {"biasMem", Partition::None, 1, "#pragma HLS ARRAY_PARTITION variable=biasMem complete dim=1"}};
-        LoopSpec init;
-        init.name = "init";
-        init.hls_name = "loop_init_ne";
-        init.code = "nn.hpp:378 loop_init_ne: for (ne < NF), loop_init_pe UNROLL";
-        init.line = 378;
-        init.trips = {NF * vectors};
-        init.ideal_trips = {0};
+        LoopSpec init = loop_spec("init", "loop_init_ne", 378, "nn.hpp:378 loop_init_ne: for (ne < NF), loop_init_pe UNROLL", {NF * vectors}, {0});
         init.reads = {{"biasMem", (std::uint32_t)c.pe, Index::Consecutive}};
         init.writes = {{"macRegisters", (std::uint32_t)c.pe, Index::Consecutive}};
 
-        LoopSpec simd;
-        simd.name = "simd";
-        simd.hls_name = "loop_simd";
-        simd.code = "nn.hpp:404 loop_simd: for (simd < SIMD), no pragma";
-        simd.line = 404;
-        simd.trips = {(std::uint64_t)c.simd};
-        simd.ideal_trips = {0};
+        LoopSpec simd = loop_spec("simd", "loop_simd", 404, "nn.hpp:404 loop_simd: for (simd < SIMD), no pragma", {(std::uint64_t)c.simd}, {0});
         simd.reads = {{"weightMem", 1, Index::Dynamic}};
         simd.body = {{mul_op(n), c.input.width}, {"add", c.acc.width}};
         simd.recurrence = {{"add", c.acc.width}};
 
-        LoopSpec pe;
-        pe.name = "pe";
-        pe.hls_name = "loop_pe";
-        pe.code = "nn.hpp:400 loop_pe: for (pe < PE), no pragma";
-        pe.line = 400;
-        pe.trips = {(std::uint64_t)c.pe};
-        pe.ideal_trips = {0};
+        LoopSpec pe = loop_spec("pe", "loop_pe", 400, "nn.hpp:400 loop_pe: for (pe < PE), no pragma", {(std::uint64_t)c.pe}, {0});
         pe.reads = {{"macRegisters", 1, Index::Dynamic}};
         pe.writes = {{"macRegisters", 1, Index::Dynamic}};
         pe.children = {simd};
 
-        LoopSpec ne;
-        ne.name = "ne";
-        ne.hls_name = "loop_ne";
-        ne.code = "nn.hpp:398 loop_ne: for (ne < NF), no pragma";
-        ne.line = 398;
-        ne.trips = {NF};
-        ne.ideal_trips = {NF};
+        LoopSpec ne = loop_spec("ne", "loop_ne", 398, "nn.hpp:398 loop_ne: for (ne < NF), no pragma", {NF}, {NF});
         ne.children = {pe};
 
-        LoopSpec dim;
-        dim.name = "dim";
-        dim.hls_name = "loop_dim";
-        dim.code = "nn.hpp:393 loop_dim: for (sy < SF) { in.read(); loop_ne }, no pragma";
-        dim.line = 393;
-        dim.trips = {SF * vectors};
-        dim.ideal_trips = {0};
+        LoopSpec dim = loop_spec("dim", "loop_dim", 393, "nn.hpp:393 loop_dim: for (sy < SF) { in.read(); loop_ne }, no pragma", {SF * vectors}, {0});
         dim.streams = {{"in", 1}};
         dim.children = {ne};
 
-        LoopSpec out;
-        out.name = "output";
-        out.hls_name = "loop_output_ne";
-        out.code = "nn.hpp:425 loop_output_ne: for (ne < NF) PIPELINE";
-        out.line = 425;
-        out.trips = {NF * vectors};
-        out.ideal_trips = {0};
+        LoopSpec out = loop_spec("output", "loop_output_ne", 425, "nn.hpp:425 loop_output_ne: for (ne < NF) PIPELINE", {NF * vectors}, {0});
         out.pipeline_pragma = true;
         out.reads = {{"macRegisters", (std::uint32_t)c.pe, Index::Consecutive}};
         out.streams = {{"out", 1}};

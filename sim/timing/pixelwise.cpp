@@ -36,15 +36,28 @@ FrameSchedule one_loop_frame(const graph::StageNode& n, const LoopSchedule& s, c
     return pixelwise_schedule(n.pixels_in, words * cycles_per_iteration(t, ideal, ideal_ii), inputs, outputs, 0);
 }
 
-LoopSpec pipelined_loop(const std::string& name, const std::string& hls_name, const std::string& code,
-                        std::uint64_t trips, std::vector<std::pair<std::string, std::uint32_t>> streams,
-                        std::vector<Op> body) {
+LoopSpec loop_spec(const std::string& name, const std::string& hls_name, int line, const std::string& code,
+                   std::vector<std::uint64_t> trips, std::vector<std::uint64_t> ideal_trips) {
     LoopSpec l;
     l.name = name;
     l.hls_name = hls_name;
+    l.line = line;
     l.code = code;
-    l.trips = {trips};
-    l.ideal_trips = {trips};
+    l.trips = std::move(trips);
+    l.ideal_trips = std::move(ideal_trips);
+    return l;
+}
+
+int log2_ceil(std::uint64_t v) {
+    int l = 0;
+    while ((1ull << l) < v) ++l;
+    return l;
+}
+
+LoopSpec pipelined_loop(const std::string& name, const std::string& hls_name, const std::string& code,
+                        std::uint64_t trips, std::vector<std::pair<std::string, std::uint32_t>> streams,
+                        std::vector<Op> body) {
+    LoopSpec l = loop_spec(name, hls_name, 0, code, {trips}, {trips});
     l.pipeline_pragma = true;
     l.pragma_ii = 1;
     l.streams = std::move(streams);
