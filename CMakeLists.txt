@@ -43,6 +43,15 @@ endif()
 file(GLOB_RECURSE HLS4PC_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.cpp)
 list(FILTER HLS4PC_LIB_SOURCES EXCLUDE REGEX "/sim/app/")
 list(FILTER HLS4PC_LIB_SOURCES EXCLUDE REGEX "/sim/util/asan_systemc.cpp$")  # executables only, below
+# The static files of an exported HLS project, as text in the binary (export-hls --project).
+file(GLOB HLS4PC_PROJECT_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/export/project_files/*)
+set(HLS4PC_PROJECT_FILES_CPP ${CMAKE_BINARY_DIR}/generated/project_files.cpp)
+add_custom_command(OUTPUT ${HLS4PC_PROJECT_FILES_CPP}
+                   COMMAND ${CMAKE_COMMAND} -DSRC_DIR=${CMAKE_SOURCE_DIR}/sim/export/project_files
+                           -DOUT=${HLS4PC_PROJECT_FILES_CPP} -P ${CMAKE_SOURCE_DIR}/cmake/embed_project_files.cmake
+                   DEPENDS ${HLS4PC_PROJECT_FILES} ${CMAKE_SOURCE_DIR}/cmake/embed_project_files.cmake
+                   COMMENT "sim/export/project_files -> project_files.cpp")
+list(APPEND HLS4PC_LIB_SOURCES ${HLS4PC_PROJECT_FILES_CPP})
 add_library(hls4pc STATIC ${HLS4PC_LIB_SOURCES})
 target_include_directories(hls4pc PUBLIC ${CMAKE_SOURCE_DIR}/sim)
 target_compile_definitions(hls4pc PUBLIC SC_INCLUDE_FX HLS4PC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

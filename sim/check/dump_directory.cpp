@@ -46,21 +46,10 @@ std::vector<DumpStream> dump_streams(const graph::Graph& g, std::vector<int>* ch
 
 std::string dump_stream_path(std::uint64_t frame, const DumpStream& s) { return std::to_string(frame) + "/" + s.file; }
 
-void write_dump_directory(StagedDirectory& out, const graph::Graph& g,
-                          const std::vector<std::vector<kernels::Frame>>& frames, const std::string& source) {
-    std::vector<int> channel_of;
-    const auto streams = dump_streams(g, &channel_of);
-    for (std::size_t f = 0; f < frames.size(); ++f)
-        for (const auto& s : streams) {
-            const auto& values = frames[f].at((std::size_t)channel_of[(std::size_t)s.index]);
-            if (values.size() != s.words * (std::uint64_t)s.lanes)
-                throw std::logic_error("dump of " + s.channel + " frame " + std::to_string(f) + ": " +
-                                       std::to_string(values.size()) + " values, the graph says " +
-                                       std::to_string(s.words * (std::uint64_t)s.lanes));
-            fx::write_hex_dump(out.path(dump_stream_path(f, s)), kernels::pack(values, s.lanes, s.format));
-        }
+std::string dump_manifest_text(const graph::Graph& g, std::uint64_t frames, const std::string& source) {
+    const auto streams = dump_streams(g);
     nlohmann::json m = {{"schema", kDumpSchema},     {"model", g.model_name}, {"hw", g.hw_name},
-                        {"weights", g.weights_source}, {"source", source},     {"frames", frames.size()}};
+                        {"weights", g.weights_source}, {"source", source},     {"frames", frames}};
     auto& arr = m["streams"] = nlohmann::json::array();
     for (const auto& s : streams)
         arr.push_back({{"index", s.index},
@@ -76,7 +65,24 @@ void write_dump_directory(StagedDirectory& out, const graph::Graph& g,
                        {"lane_bits", s.format.width},
                        {"word_bits", s.lanes * s.format.width},
                        {"words", s.words}});
-    write_file_atomically(out.path(kDumpManifest), [&](std::ostream& o) { o << m.dump(2) << "\n"; });
+    return m.dump(2) + "\n";
+}
+
+void write_dump_directory(StagedDirectory& out, const graph::Graph& g,
+                          const std::vector<std::vector<kernels::Frame>>& frames, const std::string& source) {
+    std::vector<int> channel_of;
+    const auto streams = dump_streams(g, &channel_of);
+    for (std::size_t f = 0; f < frames.size(); ++f)
+        for (const auto& s : streams) {
+            const auto& values = frames[f].at((std::size_t)channel_of[(std::size_t)s.index]);
+            if (values.size() != s.words * (std::uint64_t)s.lanes)
+                throw std::logic_error("dump of " + s.channel + " frame " + std::to_string(f) + ": " +
+                                       std::to_string(values.size()) + " values, the graph says " +
+                                       std::to_string(s.words * (std::uint64_t)s.lanes));
+            fx::write_hex_dump(out.path(dump_stream_path(f, s)), kernels::pack(values, s.lanes, s.format));
+        }
+    write_file_atomically(out.path(kDumpManifest),
+                          [&](std::ostream& o) { o << dump_manifest_text(g, frames.size(), source); });
 }
 
 namespace {

@@ -52,6 +52,10 @@ std::vector<DumpStream> dump_streams(const graph::Graph& g, std::vector<int>* ch
 void write_dump_directory(StagedDirectory& out, const graph::Graph& g,
                           const std::vector<std::vector<kernels::Frame>>& frames, const std::string& source);
 
+// The manifest.json text of a dump directory of `frames` frames of g's streams (what
+// write_dump_directory writes; an exported HLS project's testbench writes the same).
+std::string dump_manifest_text(const graph::Graph& g, std::uint64_t frames, const std::string& source);
+
 // Reads and validates <dir>/manifest.json; errors name the file, the stream and the field.
 DumpManifest read_dump_manifest(const std::string& dir);
 

@@ -1,10 +1,12 @@
 #include "export/hls_config_header.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "export/hls_defines.hpp"
 #include "export/hls_export.hpp"
 #include "graph/stage_kind.hpp"
+#include "kernels/dwc.hpp"
 
 namespace hls4pc::hls {
 
@@ -16,6 +18,16 @@ std::string config_header(const graph::Graph& g, const timing::Estimate& e) {
            "X_SIGNED is 0).\n"
         << "// Cycles: the simulator's latency models (docs/estimate.md), to compare with C/RTL co-simulation.\n"
         << "#pragma once\n\n";
+    // The ap_types refuse words wider than AP_INT_MAX_W (1024 unless raised before the first
+    // ap_types header): include config.h first in every translation unit.
+    int widest = 0;
+    for (const auto& c : g.channels) widest = std::max(widest, c.width_bits());
+    for (const auto& s : g.stages)
+        if (const auto* d = std::get_if<kernels::DwcConfig>(&s.config))
+            widest = std::max(widest, d->lcm_lanes() * d->format.width);
+    if (widest > 1024)
+        out << "// The widest word is " << widest << " bits.\n#ifndef AP_INT_MAX_W\n#define AP_INT_MAX_W "
+            << (widest + 1023) / 1024 * 1024 << "\n#endif\n\n";
     Defines d(out);
     d.prefix("HLS4PC");
     d.add("CLOCK_MHZ", g.clock_mhz);

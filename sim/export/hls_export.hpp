@@ -14,6 +14,8 @@
 // [o % PE][c % SIMD][(o / PE) * SF + c / SIMD], bias o at [o % PE][o / PE].
 #pragma once
 
+#include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -34,7 +36,17 @@ std::string c_identifier(const std::string& stage_name);
 std::string macro_prefix(const std::string& stage_name);
 
 // Writes the files above into `out` (the caller commits). `e` is timing::estimate(g).
-void write_hls_export(StagedDirectory& out, const graph::Graph& g, const timing::Estimate& e);
+// `layer_headers` false: no weights.h / <ident>_params.h (a project writes its own,
+// weights/<ident>.h, which the manifest then names).
+void write_hls_export(StagedDirectory& out, const graph::Graph& g, const timing::Estimate& e,
+                      bool layer_headers = true);
+
+// A [rows][cols][depth] memory of raws as a nested C initialiser, 16 entries a line, each
+// `bits` wide in hex ("0x1f"); `col_name` nullptr: [rows][depth].
+void write_c_array(std::ostream& o, const std::vector<std::int64_t>& mem, int bits, std::size_t rows,
+                   std::size_t cols, std::size_t depth, const char* row_name, const char* col_name);
+// "0x1f": the low `bits` bits of raw, zero-padded to ceil(bits/4) digits.
+std::string hex_entry(std::int64_t raw, int bits);
 
 // One layer as read back from an export: its shape and formats from the manifest, its
 // memories from the hex files (raws sign-extended as their formats say).

@@ -32,6 +32,7 @@ class StageKernel;
 }
 namespace hls {
 class Defines;
+class StageEmitter;
 }
 namespace stages {
 struct StageCommandVariant;
@@ -80,6 +81,9 @@ struct StageKindDescriptor : StageKindDocs {
     std::unique_ptr<functional::StageKernel> (*make_kernel)(const StageNode&) = nullptr;
     // The `#define` block of export-hls' config.h (dimensions, folds, formats).
     void (*hls_defines)(hls::Defines&, const StageNode&) = nullptr;
+    // Its stage function in export-hls --project (export/hls_stage_emitter.hpp): the library
+    // kernel(s) or glue that build it; throws InputError for what the library cannot build.
+    void (*hls_stage)(hls::StageEmitter&, const StageNode&) = nullptr;
     // A stage built from calibrate's parameters (a sidecar YAML or module-name tokens;
     // docs/calibrate.md); the caller rejects the keys it did not read.
     StageNode (*calibration_stage)(io::ConfigNode&) = nullptr;

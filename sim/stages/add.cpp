@@ -70,6 +70,16 @@ const std::vector<StageCommandVariant> kCommand = {
     {"default", "residual add of --in and --in2", true, false, false, run_add, true, {}},
 };
 
+// Glue: the residual add (hls4pc_glue::residual_add), out = Q_Out(a + b).
+void add_hls_stage(hls::StageEmitter& e, const graph::StageNode& s) {
+    const auto& c = std::get<kernels::AddConfig>(s.config);
+    const std::uint64_t words = s.pixels_in * (std::uint64_t)c.fold();
+    e.line("hls4pc_glue::residual_add<" + std::to_string(words) + ", " + std::to_string(c.simd) + ", " +
+           c.input_a.str() + ", " + std::to_string(c.input_a.width) + ", " + c.input_b.str() + ", " +
+           std::to_string(c.input_b.width) + ", " + c.output.str() + ", " + std::to_string(c.output.width) +
+           ">(in0, in1, out0);");
+}
+
 }  // namespace
 }  // namespace hls4pc::stages
 
@@ -96,6 +106,6 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
          {"input_a_bits", "int", "bits", "operand a width"}, {"input_b_bits", "int", "bits", "operand b width"},
          {"output_bits", "int", "bits", "sum width"}}},
         timing::make_add_latency(), resources::make_add_resources(), stages::add_defines,
-        stages::add_calibration, stages::kCommand);
+        stages::add_calibration, stages::kCommand, stages::add_hls_stage);
     return d;
 }

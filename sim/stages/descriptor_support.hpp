@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "export/hls_defines.hpp"
+#include "export/hls_stage_emitter.hpp"
 #include "functional/stage_kernel.hpp"
 #include "graph/stage_kind.hpp"
 #include "io/yaml_config.hpp"
@@ -45,6 +46,9 @@ void validate_for_calibration(const Config& c, io::ConfigNode& n) {
 }
 
 // The pixel count and the formats every pixel-wise kind exports.
+// "W, I": a format as the library's (Precision, IntPrecision) template arguments.
+inline std::string width_int(const fx::Format& f) { return std::to_string(f.width) + ", " + std::to_string(f.int_bits); }
+
 inline void pixel_defines(hls::Defines& d, const graph::StageNode& s, int channels, int simd) {
     d.add("CH", channels);
     d.add("SIMD", simd);
@@ -60,7 +64,8 @@ graph::StageKindDescriptor describe(graph::StageKindDocs docs, std::unique_ptr<t
                                     std::unique_ptr<resources::ResourceModelOf> resources,
                                     void (*hls_defines)(hls::Defines&, const graph::StageNode&),
                                     graph::StageNode (*calibration_stage)(io::ConfigNode&),
-                                    const std::vector<StageCommandVariant>& stage_command) {
+                                    const std::vector<StageCommandVariant>& stage_command,
+                                    void (*hls_stage)(hls::StageEmitter&, const graph::StageNode&) = nullptr) {
     graph::StageKindDescriptor d;
     static_cast<graph::StageKindDocs&>(d) = std::move(docs);
     d.latency = latency.release();
@@ -69,6 +74,7 @@ graph::StageKindDescriptor describe(graph::StageKindDocs docs, std::unique_ptr<t
         return std::make_unique<Kernel>(n);
     };
     d.hls_defines = hls_defines;
+    d.hls_stage = hls_stage;
     d.calibration_stage = calibration_stage;
     d.stage_command = &stage_command;
     return d;

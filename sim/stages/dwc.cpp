@@ -75,6 +75,15 @@ const std::vector<StageCommandVariant> kCommand = {
     {"default", "data-width converter between InWidth and OutWidth bit words", false, false, false, run_dwc, true, {}},
 };
 
+// Glue: the data-width converter (hls4pc_glue::dwc, through lcm(in, out) lanes).
+void dwc_hls_stage(hls::StageEmitter& e, const graph::StageNode& s) {
+    const auto& c = std::get<kernels::DwcConfig>(s.config);
+    const std::uint64_t groups = s.pixels_in * (std::uint64_t)(c.channels / c.lcm_lanes());
+    e.line("hls4pc_glue::dwc<" + std::to_string(groups) + ", " + std::to_string(c.in_lanes) + ", " +
+           std::to_string(c.out_lanes) + ", " + std::to_string(c.lcm_lanes()) + ", " + std::to_string(c.format.width) +
+           ">(in0, out0);");
+}
+
 }  // namespace
 }  // namespace hls4pc::stages
 
@@ -99,6 +108,6 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
         {{"channels", "int", "", "C"}, {"in_lanes", "int", "", "lanes a word in"}, {"out_lanes", "int", "", "lanes a word out"},
          {"bits", "int", "8", "lane width"}}},
         timing::make_dwc_latency(), resources::make_dwc_resources(), stages::dwc_defines,
-        stages::dwc_calibration, stages::kCommand);
+        stages::dwc_calibration, stages::kCommand, stages::dwc_hls_stage);
     return d;
 }

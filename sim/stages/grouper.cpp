@@ -81,6 +81,34 @@ graph::StageNode grouper_calibration(io::ConfigNode& p) {
     return n;
 }
 
+// The library's grouper_urs between glue that turns the pipeline's packed words into its
+// Point<WL,IWL> / Embedding<D> structs and back.
+void grouper_hls_stage(hls::StageEmitter& e, const graph::StageNode& s) {
+    const auto& c = std::get<kernels::GrouperConfig>(s.config);
+    if (c.sampling != kernels::Sampling::URS || c.sort != kernels::KnnSort::Selection)
+        throw InputError("export-hls --project: stage '" + s.name + "': " + c.kind() +
+                         " is not exported yet (grouper_urs with selection sort is)");
+    const fx::Format feat = c.feature, outf = c.output_format();
+    if (e.in_bits(1) != c.D * feat.width)
+        throw InputError("export-hls --project: stage '" + s.name + "': features arrive " + std::to_string(e.in_bits(1)) +
+                         " bits a word; grouper_urs reads one point's " + std::to_string(c.D) + " features a word");
+    const std::string wl = std::to_string(c.WL) + ", " + std::to_string(c.IWL), d = std::to_string(c.D);
+    if (s.outputs.at(0) < 0) e.discarded_output(0, 3 * c.WL, (std::uint64_t)c.G);
+    e.line("#pragma HLS DATAFLOW");
+    e.line("hls::stream<Point<" + wl + "> > points(\"" + s.name + ".points\"), centres(\"" + s.name + ".centres\");");
+    e.line("hls::stream<Embedding<" + d + "> > features(\"" + s.name + ".features\");");
+    e.line("hls::stream<Embedding<2 * " + d + "> > grouped(\"" + s.name + ".grouped\");");
+    e.line("hls4pc_glue::words_to_points<" + std::to_string(c.N) + ", " + wl + ">(in0, points);");
+    e.line("hls4pc_glue::words_to_embeddings<" + std::to_string(c.N) + ", " + d + ", " + feat.str() + ", " +
+           std::to_string(feat.width) + ">(in1, features);");
+    e.line("grouper_urs<" + wl + ", " + std::to_string(c.N) + ", " + std::to_string(c.G) + ", " + std::to_string(c.S) +
+           ", " + std::to_string(c.PEs) + ", " + d + ", " + std::to_string(c.lfsr.SEED_WIDTH) +
+           ">(points, features, centres, grouped);");
+    e.line("hls4pc_glue::points_to_words<" + std::to_string(c.G) + ", " + wl + ">(centres, out0);");
+    e.line("hls4pc_glue::embeddings_to_words<" + std::to_string((std::uint64_t)c.G * (std::uint64_t)c.S) + ", 2 * " + d +
+           ", " + outf.str() + ", " + std::to_string(outf.width) + ">(grouped, out1);");
+}
+
 }  // namespace
 }  // namespace hls4pc::stages
 
@@ -139,6 +167,6 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
          {"point_bits", "int", "8", "coordinate width"}, {"feature_bits", "int", "8", "feature width"},
          {"distance_bits", "int", "32", "distance width"}, {"sampling", "choice (urs|fps)", "urs", "the sampling"}}},
         timing::make_grouper_latency(), resources::make_grouper_resources(), stages::grouper_defines,
-        stages::grouper_calibration, stages::grouper_stage_variants());
+        stages::grouper_calibration, stages::grouper_stage_variants(), stages::grouper_hls_stage);
     return d;
 }

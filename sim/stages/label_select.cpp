@@ -62,6 +62,18 @@ const std::vector<StageCommandVariant> kCommand = {
      true, {"label-select"}},
 };
 
+// Glue: FINN's LabelSelect_Batch (hls4pc_glue::label_select).
+void label_select_hls_stage(hls::StageEmitter& e, const graph::StageNode& s) {
+    const auto& c = std::get<kernels::LabelSelectConfig>(s.config);
+    if (e.out_bits(0) != c.label_bits)
+        throw InputError("export-hls --project: stage '" + s.name + "': labels leave " + std::to_string(e.out_bits(0)) +
+                         " bits a word; the glue writes one " + std::to_string(c.label_bits) + "-bit label a word");
+    e.line("hls4pc_glue::label_select<" + std::to_string(s.pixels_in) + ", " + std::to_string(c.num_classes) + ", " +
+           std::to_string(c.pe) + ", " + std::to_string(c.num_top) + ", " + c.input.str() + ", " +
+           std::to_string(c.input.width) + ", " + (c.input.is_signed ? "true" : "false") + ", " +
+           std::to_string(c.label_bits) + ">(in0, out0);");
+}
+
 }  // namespace
 }  // namespace hls4pc::stages
 
@@ -86,6 +98,6 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
         {{"classes", "int", "", "scores a vector"}, {"pe", "int", "", "lanes a word"}, {"top", "int", "1", "labels a vector"},
          {"bits", "int", "8", "score width"}, {"label_bits", "int", "8", "label width"}}},
         timing::make_label_select_latency(), resources::make_label_select_resources(), stages::label_select_defines,
-        stages::label_select_calibration, stages::kCommand);
+        stages::label_select_calibration, stages::kCommand, stages::label_select_hls_stage);
     return d;
 }

@@ -82,6 +82,31 @@ const std::vector<StageCommandVariant> kCommand = {
      [](StageParams& p, const StagePaths& s) { return run_maxpool(p, s, true); }, true, {"maxpool-window"}},
 };
 
+// A chain of the library's pairwise MaxPool1D: log2(window) of them, each halving the pixels.
+void maxpool_hls_stage(hls::StageEmitter& e, const graph::StageNode& s) {
+    const auto& c = std::get<kernels::MaxPoolConfig>(s.config);
+    if (c.window < 2 || (c.window & (c.window - 1)) != 0)
+        throw InputError("export-hls --project: stage '" + s.name + "': window " + std::to_string(c.window) +
+                         " is not a power of two >= 2; the library's MaxPool1D only pools pairs");
+    int steps = 0;
+    while ((1 << steps) < c.window) ++steps;
+    e.line("#pragma HLS DATAFLOW");
+    const std::string word = hls::StageEmitter::word_stream(c.simd * c.input.width);
+    for (int j = 1; j < steps; ++j) {
+        e.line(word + " halved" + std::to_string(j) + "(\"" + s.name + ".halved" + std::to_string(j) + "\");");
+        e.line("#pragma HLS STREAM variable=halved" + std::to_string(j) + " depth=2");
+    }
+    std::uint64_t pixels = s.pixels_in;
+    for (int j = 0; j < steps; ++j, pixels /= 2) {
+        const std::string in = j == 0 ? "in0" : "halved" + std::to_string(j);
+        const std::string out = j + 1 == steps ? "out0" : "halved" + std::to_string(j + 1);
+        const fx::Format& of = j + 1 == steps ? c.output : c.input;
+        e.line("MaxPool1D<2, " + std::to_string(c.channels) + ", " + std::to_string(pixels) + ", 2, 0, " +
+               std::to_string(c.channels) + ", " + std::to_string(pixels / 2) + ", " + std::to_string(c.simd) + ", " +
+               width_int(c.input) + ", " + width_int(of) + ">(" + in + ", " + out + ");");
+    }
+}
+
 }  // namespace
 }  // namespace hls4pc::stages
 
@@ -111,6 +136,6 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
         {{"channels", "int", "", "C"}, {"simd", "int", "", "SIMD"}, {"window", "int", "2", "pixels a window"},
          {"bits", "int", "8", "lane width in and out"}}},
         timing::make_maxpool_latency(), resources::make_maxpool_resources(), stages::maxpool_defines,
-        stages::maxpool_calibration, stages::kCommand);
+        stages::maxpool_calibration, stages::kCommand, stages::maxpool_hls_stage);
     return d;
 }

@@ -161,6 +161,34 @@ const std::vector<StageCommandVariant> kCommand = {
      mvau_port(MvauPort::Fc), true, {"mvau-fc"}},
 };
 
+// The library's Conv1D_pointwise_buffer + Conv1D_pointwise_mac (1x1 conv), or FCMac once a
+// pixel (FC); weights and biases from weights/<ident>.h.
+void mvau_hls_stage(hls::StageEmitter& e, const graph::StageNode& s) {
+    const auto& c = std::get<kernels::MvauConfig>(s.config);
+    using hls::StageEmitter;
+    const std::string id = e.ident();
+    e.uses_weights("weights/" + id + ".h");
+    // Bias, Weights, Input, Mul, Acc, Output: (Precision, IntPrecision) each.
+    const std::string formats = width_int(StageEmitter::storage(c.bias)) + ", " + width_int(StageEmitter::storage(c.weight)) +
+                                ", " + width_int(c.input) + ", " + width_int(c.mul) + ", " + width_int(c.acc) + ", " +
+                                width_int(c.output);
+    const std::string cin = std::to_string(c.in_channels), cout = std::to_string(c.out_channels),
+                      pe = std::to_string(c.pe), simd = std::to_string(c.simd), px = std::to_string(s.pixels_in);
+    if (c.variant == kernels::MvauVariant::Conv) {
+        e.line("#pragma HLS DATAFLOW");
+        e.line(StageEmitter::word_stream(c.simd * c.input.width) + " replicated(\"" + s.name + ".replicated\");");
+        e.line("#pragma HLS STREAM variable=replicated depth=2");
+        e.line("Conv1D_pointwise_buffer<1, " + cin + ", " + px + ", 1, " + cout + ", " + px + ", " + pe + ", " + simd +
+               ", " + width_int(c.input) + ">(in0, replicated);");
+        e.line("Conv1D_pointwise_mac<1, " + cin + ", " + px + ", 1, 0, " + cout + ", " + px + ", " + pe + ", " + simd +
+               ", " + formats + ">(replicated, out0, " + id + "_weights, " + id + "_bias);");
+    } else {
+        e.line("for (unsigned p = 0; p < " + px + "; p++)");
+        e.line("    FCMac<" + cin + ", " + cout + ", " + pe + ", " + simd + ", " + formats + ">(in0, out0, " + id +
+               "_weights, " + id + "_bias);");
+    }
+}
+
 }  // namespace
 }  // namespace hls4pc::stages
 
@@ -205,6 +233,6 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
          {"res_type", "choice (lut|dsp)", "lut", "multipliers in LUTs or DSPs"},
          {"ram_style", "choice (auto|block|distributed)", "auto", "the weight memory's kind"}}},
         timing::make_mvau_latency(), resources::make_mvau_resources(), stages::mvau_defines,
-        stages::mvau_calibration, stages::kCommand);
+        stages::mvau_calibration, stages::kCommand, stages::mvau_hls_stage);
     return d;
 }

@@ -64,6 +64,13 @@ const std::vector<StageCommandVariant> kCommand = {
     {"default", "ReLU with SIMD lanes", false, false, false, run_relu, true, {}},
 };
 
+// The library's Relu1D.
+void relu_hls_stage(hls::StageEmitter& e, const graph::StageNode& s) {
+    const auto& c = std::get<kernels::ReluConfig>(s.config);
+    e.line("Relu1D<" + std::to_string(c.channels) + ", " + std::to_string(s.pixels_in) + ", " + std::to_string(c.simd) +
+           ", " + width_int(c.input) + ", " + width_int(c.output) + ">(in0, out0);");
+}
+
 }  // namespace
 }  // namespace hls4pc::stages
 
@@ -87,6 +94,6 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
         {{"output", "values", "Q_Out(x) overflowed (x >= 0)"}},
         {{"channels", "int", "", "C"}, {"simd", "int", "", "SIMD"}, {"bits", "int", "8", "lane width in and out"}}},
         timing::make_relu_latency(), resources::make_relu_resources(), stages::relu_defines,
-        stages::relu_calibration, stages::kCommand);
+        stages::relu_calibration, stages::kCommand, stages::relu_hls_stage);
     return d;
 }

@@ -54,6 +54,13 @@ const std::vector<StageCommandVariant> kCommand = {
     {"default", "one stream copied to two (--out and --out2)", false, false, true, run_split, true, {}},
 };
 
+// Glue: one stream to two (hls4pc_glue::split).
+void split_hls_stage(hls::StageEmitter& e, const graph::StageNode& s) {
+    const auto& c = std::get<graph::SplitConfig>(s.config);
+    const std::uint64_t words = s.pixels_in * (std::uint64_t)(c.channels / c.lanes);
+    e.line("hls4pc_glue::split<" + std::to_string(words) + ", " + std::to_string(e.in_bits(0)) + ">(in0, out0, out1);");
+}
+
 }  // namespace
 }  // namespace hls4pc::stages
 
@@ -77,6 +84,6 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::g
         {{"channels", "int", "", "C"}, {"lanes", "int", "", "lanes a word; divides channels"},
          {"bits", "int", "8", "lane width"}}},
         timing::make_split_latency(), resources::make_split_resources(), stages::split_defines,
-        stages::split_calibration, stages::kCommand);
+        stages::split_calibration, stages::kCommand, stages::split_hls_stage);
     return d;
 }

@@ -1,0 +1,119 @@
+// export-hls --project, proved with the real library: the generated project is compiled with
+// g++ against the vendored HLS4PC sources and Xilinx's open ap_types (checked against their
+// SHA256SUMS), run on real ModelNet40 frames and bundled frames, and every stream it writes
+// must be identical to `run --dump-dir` (crosscheck --require-all exit 0). The simulator's
+// code is not in the loop: the C simulation is the library's kernels plus the exported glue.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/run_cli.hpp"
+#include "support/scratch.hpp"
+
+using testsupport::run_cli;
+using testsupport::shell_word;
+using Catch::Matchers::Contains;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kBundledWeights = std::string(HLS4PC_SOURCE_DIR) + "/data/modelnet40_real_pointmlp_lite_w8a8.h5";
+
+// The vendored library and ap_types, verified; "" (and a note) when absent.
+std::string verified_vendor() {
+    const std::string vendor = testsupport::shared_dir() + "/vendor";
+    if (!fs::exists(vendor + "/SHA256SUMS")) return "";
+    const std::string cmd = "cd " + shell_word(vendor) + " && sha256sum --quiet -c SHA256SUMS >/dev/null 2>&1";
+    REQUIRE(std::system(cmd.c_str()) == 0);  // the vendored sources are not what SHA256SUMS says
+    return vendor;
+}
+
+int shell(const std::string& cmd) {
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+struct Frames {
+    std::string dir;
+    std::string what;
+};
+
+// One project: export it, run its C simulation on each dump directory, crosscheck each.
+// Returns the streams x frames compared.
+std::size_t csim_matches(const fs::path& scratch, const std::string& vendor, const std::string& pipeline,
+                         const std::vector<Frames>& dumps, const std::string& name) {
+    const fs::path project = scratch / ("project-" + name);
+    auto e = run_cli("export-hls --project " + shell_word(project.string()) + " " + pipeline);
+    INFO(e.err);
+    REQUIRE(e.exit_code == 0);
+    std::size_t compared = 0;
+    for (std::size_t i = 0; i < dumps.size(); ++i) {
+        const fs::path actual = scratch / ("csim-" + name + "-" + std::to_string(i));
+        const std::string log = (scratch / ("csim-" + name + ".log")).string();
+        const std::string cmd = "cd " + shell_word(project.string()) + " && AP_TYPES_INCLUDE=" +
+                                shell_word(vendor + "/ap_types/include") + " HLS4PC_SRC=" +
+                                shell_word(vendor + "/hls4pc/src") + " CXXFLAGS=-O1 ./run_csim.sh " +
+                                shell_word(dumps[i].dir) + " " + shell_word(actual.string()) + " >" + log + " 2>&1";
+        const int rc = shell(cmd);
+        INFO(name << " on " << dumps[i].what << ": " << testsupport::slurp(log));
+        REQUIRE(rc == 0);
+        auto c = run_cli("crosscheck --expected-dir " + shell_word(dumps[i].dir) + " --actual-dir " +
+                         shell_word(actual.string()) + " --require-all");
+        INFO(c.out << c.err);
+        REQUIRE(c.exit_code == 0);
+        std::ifstream m(dumps[i].dir + "/manifest.json");
+        const auto j = nlohmann::json::parse(m);
+        compared += j["streams"].size() * j["frames"].get<std::size_t>();
+    }
+    return compared;
+}
+
+std::vector<Frames> golden_dumps(const fs::path& scratch, const std::string& pipeline, const std::string& name) {
+    std::vector<Frames> out;
+    const std::string real = testsupport::shared_dir() + "/data/modelnet40-real/ply_data_test0.h5";
+    std::vector<std::pair<std::string, std::string>> data = {{"--limit 2", "2 bundled procedural40 frames"}};
+    if (fs::exists(real)) data.insert(data.begin(), {"--data " + shell_word(real) + " --limit 2", "2 real ModelNet40 frames"});
+    else WARN("no " << real << ": the C simulation runs on bundled frames only");
+    for (std::size_t i = 0; i < data.size(); ++i) {
+        const fs::path d = scratch / ("golden-" + name + "-" + std::to_string(i));
+        auto r = run_cli("run --functional --no-float --frames 2 " + data[i].first + " --dump-dir " +
+                         shell_word(d.string()) + " " + pipeline);
+        INFO(r.err);
+        REQUIRE(r.exit_code == 0);
+        out.push_back({d.string(), data[i].second});
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("export-hls --project: the library's kernels in C simulation match run --dump-dir, every stream",
+          "[export][csim]") {
+    const std::string vendor = verified_vendor();
+    if (vendor.empty()) {
+        WARN("no ../shared/vendor: the C-simulation proof is skipped");
+        return;
+    }
+    const fs::path scratch = testsupport::scratch_dir("hls-project-csim");
+    std::size_t compared = 0;
+    SECTION("seeded random weights (RND_ZERO/WRAP, the library's modes), --library-strict, the default folding") {
+        const std::string pipeline = "--weight-seed 3";
+        compared = csim_matches(scratch, vendor, pipeline, golden_dumps(scratch, pipeline, "strict"), "strict");
+    }
+    WARN("streams x frames identical: " << compared);
+    fs::remove_all(scratch);
+}
+
+TEST_CASE("export-hls --project refuses a foreign non-empty directory", "[export]") {
+    const fs::path scratch = testsupport::scratch_dir("hls-project-foreign");
+    std::ofstream(scratch / "notes.txt") << "mine\n";
+    auto r = run_cli("export-hls --project " + shell_word(scratch.string()));
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("--project"));
+    CHECK(fs::exists(scratch / "notes.txt"));
+    fs::remove_all(scratch);
+}
