@@ -75,7 +75,11 @@ std::size_t csim_matches(const fs::path& scratch, const std::string& vendor, con
 std::vector<Frames> golden_dumps(const fs::path& scratch, const std::string& pipeline, const std::string& name) {
     std::vector<Frames> out;
     const std::string real = testsupport::shared_dir() + "/data/modelnet40-real/ply_data_test0.h5";
-    std::vector<std::pair<std::string, std::string>> data = {{"--limit 2", "2 bundled procedural40 frames"}};
+    // The bundled frames through their list file: `run` on the bundled directory itself would
+    // also take the bundled weights, and the pipeline's weights must be the project's.
+    const std::string bundled = std::string(HLS4PC_SOURCE_DIR) + "/data/procedural40/test_files.txt";
+    std::vector<std::pair<std::string, std::string>> data = {
+        {"--data " + shell_word(bundled) + " --limit 2", "2 bundled procedural40 frames"}};
     if (fs::exists(real)) data.insert(data.begin(), {"--data " + shell_word(real) + " --limit 2", "2 real ModelNet40 frames"});
     else WARN("no " << real << ": the C simulation runs on bundled frames only");
     for (std::size_t i = 0; i < data.size(); ++i) {
@@ -100,7 +104,7 @@ TEST_CASE("export-hls --project: the library's kernels in C simulation match run
     }
     const fs::path scratch = testsupport::scratch_dir("hls-project-csim");
     std::size_t compared = 0;
-    SECTION("seeded random weights (RND_ZERO/WRAP, the library's modes), --library-strict, the default folding") {
+    SECTION("seeded random weights (RND_ZERO/WRAP, the library's modes), the default folding") {
         const std::string pipeline = "--weight-seed 3";
         compared = csim_matches(scratch, vendor, pipeline, golden_dumps(scratch, pipeline, "strict"), "strict");
     }
@@ -115,5 +119,48 @@ TEST_CASE("export-hls --project refuses a foreign non-empty directory", "[export
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Contains("--project"));
     CHECK(fs::exists(scratch / "notes.txt"));
+    fs::remove_all(scratch);
+}
+
+TEST_CASE("export-hls --project: the synthesis ROM and the packed C-sim words hold the same memory", "[export][csim]") {
+    const std::string vendor = verified_vendor();
+    if (vendor.empty()) {
+        WARN("no ../shared/vendor: skipped");
+        return;
+    }
+    const fs::path scratch = testsupport::scratch_dir("hls-project-rom");
+    const fs::path project = scratch / "project";
+    auto e = run_cli("export-hls --project " + shell_word(project.string()) + " --weight-seed 5");
+    INFO(e.err);
+    REQUIRE(e.exit_code == 0);
+    // The two smallest layers: the embedding (3 -> 32) and the classifier's last (256 -> 40).
+    for (const std::string layer : {"embed", "fc3"}) {
+        const fs::path main = scratch / (layer + "_check.cpp");
+        std::ofstream(main) << "#include <ap_int.h>\n#include <cstdio>\n#include \"weights/" << layer << ".h\"\n"
+                            << "namespace rom {\n#include \"weights/" << layer << "_rom.h\"\n}\n"
+                            << "int main() {\n  unsigned n = 0, bad = 0;\n"
+                            << "  for (unsigned i = 0; i < sizeof(rom::" << layer << "_weights) / sizeof(rom::" << layer
+                            << "_weights[0]); i++)\n"
+                            << "    for (unsigned j = 0; j < sizeof(rom::" << layer << "_weights[0]) / sizeof(rom::"
+                            << layer << "_weights[0][0]); j++)\n"
+                            << "      for (unsigned k = 0; k < sizeof(rom::" << layer << "_weights[0][0]) / sizeof(rom::"
+                            << layer << "_weights[0][0][0]); k++, n++)\n"
+                            << "        bad += rom::" << layer << "_weights[i][j][k] != " << layer << "_weights[i][j][k];\n"
+                            << "  for (unsigned i = 0; i < sizeof(rom::" << layer << "_bias) / sizeof(rom::" << layer
+                            << "_bias[0]); i++)\n"
+                            << "    for (unsigned j = 0; j < sizeof(rom::" << layer << "_bias[0]) / sizeof(rom::" << layer
+                            << "_bias[0][0]); j++, n++)\n"
+                            << "      bad += rom::" << layer << "_bias[i][j] != " << layer << "_bias[i][j];\n"
+                            << "  std::printf(\"%u entries, %u differ\\n\", n, bad);\n  return bad != 0 || n == 0;\n}\n";
+        const std::string exe = (scratch / (layer + "_check")).string(), log = (scratch / (layer + ".log")).string();
+        const std::string cmd = "g++ -std=c++14 -O0 -fno-strict-aliasing -I" + shell_word(vendor + "/ap_types/include") +
+                                " -I" + shell_word(project.string()) + " " + shell_word(main.string()) + " " +
+                                shell_word((project / "weights" / (layer + ".cpp")).string()) + " -o " + exe + " >" + log +
+                                " 2>&1 && " + exe + " >>" + log + " 2>&1";
+        const int rc = shell(cmd);
+        INFO(layer << ": " << testsupport::slurp(log));
+        CHECK(rc == 0);
+        CHECK_THAT(testsupport::slurp(log), Contains(" 0 differ"));
+    }
     fs::remove_all(scratch);
 }
