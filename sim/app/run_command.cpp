@@ -14,6 +14,8 @@
 #include "report/resources_report.hpp"
 #include "report/run_report.hpp"
 #include "session/run_session.hpp"
+#include "util/atomic_file.hpp"
+#include "util/error.hpp"
 #include "util/staged_directory.hpp"
 
 namespace hls4pc::app {
@@ -25,8 +27,20 @@ const char* kDefaultSweep = "4/4,6/6,8/4,8/8,16/16";
 // The session's options and where `run` writes what it returns ("" = not written).
 struct RunCliOptions {
     session::RunOptions run;
-    std::string report, dump_dir, vcd, confusion, sweep_csv, sweep_svg;
+    std::string report, dump_dir, vcd, confusion, sweep_csv, sweep_svg, write_depths;
 };
+
+// --write-depths needs FIFOs a SystemC run sized and a place to write them: both checked
+// before the run.
+void check_write_depths(const RunCliOptions& o) {
+    if (o.write_depths.empty()) return;
+    const std::string& path = o.write_depths;
+    if (o.run.functional || o.run.float_only)
+        throw InputError("--write-depths " + path + ": a " + (o.run.functional ? "--functional" : "--float") +
+                         " run has no FIFOs to size; drop " + (o.run.functional ? "--functional" : "--float") +
+                         " (the SystemC run sizes them)");
+    check_output_file(path, "--write-depths");
+}
 
 int write_float_reference(const RunCliOptions& o, const session::FloatReferenceRun& f) {
     nlohmann::json j = {{"schema", "hls4pc-sim/run/1"}, {"mode", "float"}, {"model", f.model},
@@ -56,8 +70,10 @@ int write_float_reference(const RunCliOptions& o, const session::FloatReferenceR
 int run_pipeline(RunCliOptions o) {
     o.run.capture_streams = !o.dump_dir.empty();
     o.run.vcd = !o.vcd.empty();
+    o.run.size_depths = !o.write_depths.empty();
     // Checked before the run, written at the end: a run never dies after minutes on a bad
     // directory. (A float-only run writes no dumps.)
+    check_write_depths(o);
     std::optional<StagedDirectory> dump;
     if (o.run.capture_streams && !o.run.float_only) dump.emplace(o.dump_dir, check::kDumpManifest, "--dump-dir");
     const session::RunResult r = session::run_session(o.run);
@@ -88,10 +104,15 @@ int run_pipeline(RunCliOptions o) {
         }
         write_text_file(o.report, j.dump(2) + "\n");
     }
+    if (!o.write_depths.empty()) write_text_file(o.write_depths, fifo_depths_config_yaml(o.run, r));
     if (dump) dump->commit();
     report::print_run_report(std::cout, s);
     report::print_resources(std::cout, r.resources, false);
     if (!sweep.empty()) report::print_sweep(std::cout, sweep);
+    if (!o.write_depths.empty())
+        std::cout << "FIFO depths written to " << o.write_depths << " ("
+                  << r.sized_depths->kind << "; run --hw "
+                  << o.write_depths << ")\n";
     return 0;
 }
 
@@ -130,6 +151,10 @@ void add_run_command(CLI::App& parent, CommandRun& run) {
                     "and DIR/manifest.json (docs/crosscheck.md)");
     cmd->add_option("--vcd", o->vcd, "write FIFO occupancy and stage states as a VCD trace");
     cmd->add_flag("!--no-fifo-search", o->run.fifo_search, "skip the search for each FIFO's smallest depth");
+    cmd->add_option("--write-depths", o->write_depths,
+                    "write FIFO depths that keep the SystemC run's throughput all at once as a hw config (base: "
+                    "--hw, fifo.depths: the min depths, reduced together; the run's depths with --no-fifo-search); "
+                    "docs/pipeline.md");
     cmd->add_option("--max-cycles", o->run.max_cycles, "stop the simulation after this many cycles (0: automatic)")
         ->check(CLI::Range(std::uint64_t(0), std::uint64_t(1) << 50));
     cmd->callback([o, &run] {

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <stdexcept>
@@ -154,6 +155,7 @@ std::vector<std::uint64_t> simulate_frames(const RunOptions& o, const graph::Gra
                 throw std::logic_error("frame " + std::to_string(f) +
                                        ": the SystemC run and the functional path disagree (a simulator bug)");
     s.fifo_sizing = "auto depths: occupancy reached in a 2-frame timing-only run with those FIFOs unbounded.";
+    SizedFifoDepths sized{depths, "the run's depths", ""};
     if (o.fifo_search) {
         std::optional<ProgressBar> bar;
         const auto search = systemc::search_min_depths(g, depths, 3, [&](std::size_t done, std::size_t n) {
@@ -162,9 +164,26 @@ std::vector<std::uint64_t> simulate_frames(const RunOptions& o, const graph::Gra
         });
         for (std::size_t i = 0; i < r.fifos.size(); ++i) r.fifos[i].min_depth = search.min_depth[i];
         s.fifo_sizing += " min depth: " + search.method + ".";
+        if (o.size_depths) {
+            std::optional<ProgressBar> joint_bar;
+            const auto joint = systemc::joint_min_depths(g, depths, search, 3, [&](std::size_t done, std::size_t n) {
+                if (!joint_bar) joint_bar.emplace("FIFOs together", n, "FIFOs");
+                joint_bar->update(done);
+            });
+            sized.words = joint.words;
+            const bool reduced = joint.words != depths;
+            sized.kind = joint.minima ? "the min depths" : reduced ? "jointly reduced depths" : "the run's depths";
+            sized.origin = joint.method + " (the min depths: " + search.method + ")";
+        }
     } else {
         s.fifo_sizing += " min depth: not searched (--no-fifo-search).";
+        const bool any_auto = std::any_of(g.channels.begin(), g.channels.end(), [](const auto& c) { return !c.depth; });
+        sized.origin = std::string(any_auto ? "configured, or auto: the occupancy reached in a 2-frame timing-only run "
+                                              "with those FIFOs unbounded"
+                                            : "all configured") +
+                       "; min depths not searched (--no-fifo-search)";
     }
+    if (o.size_depths) result.sized_depths = std::move(sized);
     result.streams = std::move(r.captured_streams);
     s.sim = std::move(r);
     return depths;

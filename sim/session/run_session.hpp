@@ -42,6 +42,7 @@ struct RunOptions {
     bool capture_streams = false;  // keep every stream of the timed frames (RunResult::streams)
     bool vcd = false;              // trace FIFO occupancy and stage states (RunResult::vcd)
     bool fifo_search = true;       // search each FIFO's smallest depth (SystemC runs)
+    bool size_depths = false;      // and depths that keep the throughput together (RunResult::sized_depths)
     std::uint64_t max_cycles = 0;  // stop the simulation there (0: automatic)
     std::string precision;         // "W/A": the float weights re-quantized ("" = as given)
     std::string precision_sweep;   // a list of W/A, each run over the data ("" = no sweep)
@@ -60,6 +61,17 @@ struct FloatReferenceRun {
     double seconds = 0;
 };
 
+// The FIFO depths a SystemC run sized (RunOptions::size_depths, `run --write-depths`): per
+// graph channel, in words, depths that keep the run's throughput all at once — the searched
+// minima when together they do, else reduced FIFO by FIFO from the run's depths
+// (systemc::joint_min_depths); the run's depths (configured, or auto) when nothing was
+// searched.
+struct SizedFifoDepths {
+    std::vector<std::uint64_t> words;  // per graph channel
+    std::string kind;                  // "the min depths", "jointly reduced depths", "the run's depths"
+    std::string origin;                // one sentence: how they were found
+};
+
 struct RunResult {
     std::optional<FloatReferenceRun> float_reference;  // set: a float-only run, nothing below is
 
@@ -71,6 +83,7 @@ struct RunResult {
     std::vector<report::SweepRow> precision_sweep;
     std::vector<std::vector<kernels::Frame>> streams;  // capture_streams: [frame][channel] of the timed frames
     std::unique_ptr<trace::VcdWriter> vcd;             // the `vcd` option: the SystemC run's trace
+    std::optional<SizedFifoDepths> sized_depths;        // size_depths, SystemC runs (a functional run has no FIFOs)
 };
 
 RunResult run_session(RunOptions options);

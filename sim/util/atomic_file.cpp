@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <unistd.h>
 
@@ -33,6 +34,19 @@ void write_file_atomically(const std::string& path, const std::function<void(std
         std::remove(tmp.c_str());
         throw InputError(path + ": cannot move the finished file into place: " + why);
     }
+}
+
+void check_output_file(const std::string& path, const std::string& option) {
+    std::error_code ec;
+    if (path.empty()) throw InputError(option + ": got '', expected a file path");
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(option + " " + path + ": is a directory, expected a file path");
+    const std::string probe = path + ".tmp." + std::to_string(::getpid());
+    {
+        std::ofstream out(probe, std::ios::binary | std::ios::trunc);
+        if (!out) throw InputError(option + " " + path + ": cannot create the file: " + std::strerror(errno));
+    }
+    std::remove(probe.c_str());
 }
 
 }  // namespace hls4pc
