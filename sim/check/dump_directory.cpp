@@ -35,6 +35,9 @@ std::vector<DumpStream> dump_streams(const graph::Graph& g, std::vector<int>* ch
         s.lanes = c.lanes;
         s.format = c.format;
         s.words = c.tokens_per_frame * (std::uint64_t)c.words_per_token;
+        // A token is one pixel of values_per_token channels, channels / lanes words with
+        // lane 0 the lowest channel (kernels/kernel_common.hpp): pixel-major, in order.
+        s.channels = c.values_per_token % c.lanes == 0 ? c.values_per_token : 0;
         std::string idx = std::to_string(i);
         idx.insert(0, (std::size_t)std::max<int>(0, digits - (int)idx.size()), '0');
         s.file = idx + "_" + s.stage + "_" + s.port + ".hex";
@@ -45,6 +48,12 @@ std::vector<DumpStream> dump_streams(const graph::Graph& g, std::vector<int>* ch
 }
 
 std::string dump_stream_path(std::uint64_t frame, const DumpStream& s) { return std::to_string(frame) + "/" + s.file; }
+
+std::optional<LanePlace> lane_place(const DumpStream& s, std::uint64_t word, int lane) {
+    if (s.channels <= 0 || s.lanes <= 0 || s.channels % s.lanes != 0) return std::nullopt;
+    const std::uint64_t words_per_pixel = (std::uint64_t)(s.channels / s.lanes);
+    return LanePlace{word / words_per_pixel, (int)(word % words_per_pixel) * s.lanes + lane};
+}
 
 void write_dump_directory(StagedDirectory& out, const graph::Graph& g,
                           const std::vector<std::vector<kernels::Frame>>& frames, const std::string& source) {
@@ -62,7 +71,7 @@ void write_dump_directory(StagedDirectory& out, const graph::Graph& g,
     nlohmann::json m = {{"schema", kDumpSchema},     {"model", g.model_name}, {"hw", g.hw_name},
                         {"weights", g.weights_source}, {"source", source},     {"frames", frames.size()}};
     auto& arr = m["streams"] = nlohmann::json::array();
-    for (const auto& s : streams)
+    for (const auto& s : streams) {
         arr.push_back({{"index", s.index},
                        {"file", s.file},
                        {"stage", s.stage},
@@ -76,6 +85,8 @@ void write_dump_directory(StagedDirectory& out, const graph::Graph& g,
                        {"lane_bits", s.format.width},
                        {"word_bits", s.lanes * s.format.width},
                        {"words", s.words}});
+        if (s.channels > 0) arr.back()["channels"] = s.channels;  // absent: layout unknown
+    }
     write_file_atomically(out.path(kDumpManifest), [&](std::ostream& o) { o << m.dump(2) << "\n"; });
 }
 
@@ -154,6 +165,17 @@ DumpManifest read_dump_manifest(const std::string& dir) {
             bad(where, std::to_string(s.lanes) + " lanes of " + std::to_string(s.format.width) +
                            " bits exceed the 2^20-bit word limit");
         s.words = field<std::uint64_t>(e, "words", where, 0, std::uint64_t(1) << 40);
+        // Optional: manifests written before it have no pixel layout (crosscheck says so).
+        if (e.contains("channels")) {
+            s.channels = field<int>(e, "channels", where, 1, 1 << 24);
+            if (s.channels % s.lanes != 0)
+                bad(where + ".channels", "got " + std::to_string(s.channels) + ", expected a multiple of lanes (" +
+                                             std::to_string(s.lanes) + "): a pixel is whole words");
+            if (s.words % (std::uint64_t)(s.channels / s.lanes) != 0)
+                bad(where + ".channels", "got " + std::to_string(s.channels) + ": " + std::to_string(s.words) +
+                                             " words are not whole pixels of " + std::to_string(s.channels / s.lanes) +
+                                             " words (channels / lanes)");
+        }
         for (const auto& o : m.streams)
             if (o.file == s.file) bad(where + ".file", "'" + s.file + "' appears twice");
         m.streams.push_back(std::move(s));

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,19 @@ struct DumpStream {
     int lanes = 1;
     fx::Format format;      // of each lane
     std::uint64_t words = 0;  // a frame
+    // Values a pixel when the stream is pixel-major with the channels in order — word w,
+    // lane l holds channel (w % (channels/lanes))*lanes + l of pixel w / (channels/lanes),
+    // as every stream between the graph's stages does; 0 = unknown (a manifest written
+    // before the field, or a stream laid out otherwise).
+    int channels = 0;
 };
+
+// Where a lane of a dumped stream sits in its frame, when the manifest says (channels).
+struct LanePlace {
+    std::uint64_t pixel = 0;
+    int channel = 0;
+};
+std::optional<LanePlace> lane_place(const DumpStream& s, std::uint64_t word, int lane);
 
 struct DumpManifest {
     std::string dir;  // where it was read from (errors)

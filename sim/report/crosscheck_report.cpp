@@ -27,17 +27,31 @@ nlohmann::json mismatch_json(const check::LaneMismatch& m, const fx::Format& f) 
             {"actual_hex", hex_of(m.actual_bits, f.width)},
             {"actual_value", f.to_double(signed_raw(m.actual_bits, f))}};
 }
+// A stream of a dump directory: with its pixel and channel (null when the layout is unknown).
+nlohmann::json mismatch_json(const check::LaneMismatch& m, const check::DumpStream& s) {
+    nlohmann::json j = mismatch_json(m, s.format);
+    const auto place = check::lane_place(s, m.word, m.lane);
+    j["pixel"] = place ? nlohmann::json(place->pixel) : nlohmann::json(nullptr);
+    j["channel"] = place ? nlohmann::json(place->channel) : nlohmann::json(nullptr);
+    return j;
+}
 
 const char* status_name(check::StreamStatus s) {
     return s == check::StreamStatus::Identical ? "identical" : s == check::StreamStatus::Different ? "different" : "missing";
 }
 
-// "word 12 lane 3: expected 0x1f (0.96875), actual 0x1e (0.9375)", or the length difference.
-std::string first_mismatch_text(const check::StreamComparison& c, const fx::Format& f) {
+// "word 12 lane 3 (pixel 3, channel 3): expected 0x1f (0.96875), actual 0x1e (0.9375)" —
+// "(layout unknown)" when the manifest gives no channels — or the length difference.
+std::string first_mismatch_text(const check::StreamComparison& c, const check::DumpStream& s) {
     if (!c.first.empty()) {
         const auto& m = c.first.front();
-        return "word " + std::to_string(m.word) + " lane " + std::to_string(m.lane) + ": expected " +
-               lane_text(m.expected_bits, f) + ", actual " + lane_text(m.actual_bits, f);
+        const auto place = check::lane_place(s, m.word, m.lane);
+        const std::string where = place ? "pixel " + std::to_string(place->pixel) + ", channel " +
+                                              std::to_string(place->channel)
+                                        : std::string("layout unknown");
+        return "word " + std::to_string(m.word) + " lane " + std::to_string(m.lane) + " (" + where +
+               "): expected " + lane_text(m.expected_bits, s.format) + ", actual " +
+               lane_text(m.actual_bits, s.format);
     }
     if (c.length_differs())
         return "the first " + std::to_string(c.words_compared) + " words agree; expected " +
@@ -95,7 +109,7 @@ void print_dump_comparison(std::ostream& out, const check::DumpComparison& c) {
         const auto& r = c.results[c.first->result];
         const auto& s = m.streams[r.stream];
         out << "FIRST DIFFERENCE (dataflow order): stage " << s.stage << " (" << s.kind << "), output " << s.port
-            << ", stream " << s.file << ", frame " << r.frame << "\n  " << first_mismatch_text(r.comparison, s.format)
+            << ", stream " << s.file << ", frame " << r.frame << "\n  " << first_mismatch_text(r.comparison, s)
             << "\n  ";
         if (c.first->inputs == "identical")
             out << "its inputs are identical: look inside " << s.stage << "\n";
@@ -122,7 +136,7 @@ void print_dump_comparison(std::ostream& out, const check::DumpComparison& c) {
                                                      : std::to_string(k.words_compared);
         std::snprintf(line, sizeof line, "%-5llu %-40s %-18s %-10llu ", (unsigned long long)r.frame, s.file.c_str(),
                       words.c_str(), (unsigned long long)k.mismatching_lanes);
-        out << line << first_mismatch_text(k, s.format) << "\n";
+        out << line << first_mismatch_text(k, s) << "\n";
     }
     for (const auto& u : c.unexpected) out << "not in the manifest (ignored): " << u << "\n";
     out << "summary: " << c.results.size() << " streams, " << c.count(check::StreamStatus::Identical)
@@ -150,7 +164,7 @@ nlohmann::json dump_comparison_json(const check::DumpComparison& c) {
         nlohmann::json f = {{"stage", s.stage}, {"kind", s.kind},     {"port", s.port},
                             {"stream", s.file}, {"frame", r.frame},   {"inputs", c.first->inputs},
                             {"length_mismatch", r.comparison.length_differs()}};
-        f["mismatch"] = r.comparison.first.empty() ? nlohmann::json(nullptr) : mismatch_json(r.comparison.first[0], s.format);
+        f["mismatch"] = r.comparison.first.empty() ? nlohmann::json(nullptr) : mismatch_json(r.comparison.first[0], s);
         j["first_difference"] = f;
     }
     auto& arr = j["streams"] = nlohmann::json::array();
@@ -170,7 +184,7 @@ nlohmann::json dump_comparison_json(const check::DumpComparison& c) {
             e["mismatching_words"] = k.mismatching_words;
             e["length_mismatch"] = k.length_differs();
             e["first_mismatches"] = nlohmann::json::array();
-            for (const auto& x : k.first) e["first_mismatches"].push_back(mismatch_json(x, s.format));
+            for (const auto& x : k.first) e["first_mismatches"].push_back(mismatch_json(x, s));
         }
         arr.push_back(e);
     }
