@@ -19,16 +19,14 @@
 #include "fixed/hex_dump.hpp"
 #include "support/run_cli.hpp"
 #include "support/scratch.hpp"
+#include "support/vendor.hpp"
 
 namespace fs = std::filesystem;
+using testsupport::shell;
 using testsupport::slurp;
 
 namespace {
 
-int shell(const std::string& command) {
-    const int status = std::system(command.c_str());
-    return status == -1 ? -1 : WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
 
 std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
@@ -143,24 +141,6 @@ std::vector<std::string> canonical_words(const std::string& path, int bits) {
     return v;
 }
 
-// Every ap_types file is pinned by ../shared/vendor/SHA256SUMS and matches it.
-void verify_vendor(const fs::path& vendor, const fs::path& scratch) {
-    const fs::path sums = scratch / "ap_types.sha256";
-    REQUIRE(shell("grep -E '^[0-9a-f]{64}  \\./ap_types/' " + quoted(vendor / "SHA256SUMS") + " > " + quoted(sums)) == 0);
-    std::set<std::string> pinned;
-    for (const auto& line : lines_of(sums.string())) pinned.insert(line.substr(66));
-    for (const auto& e : fs::recursive_directory_iterator(vendor / "ap_types" / "include"))
-        if (e.is_regular_file()) {
-            const std::string rel = "./" + fs::relative(e.path(), vendor).generic_string();
-            INFO(rel << " is not pinned by " << (vendor / "SHA256SUMS").string());
-            CHECK(pinned.count(rel) == 1);
-        }
-    const fs::path log = scratch / "sha256.log";
-    const int rc = shell("cd " + quoted(vendor) + " && sha256sum -c --quiet " + quoted(sums) + " > " + quoted(log) + " 2>&1");
-    INFO("sha256sum -c against " << (vendor / "SHA256SUMS").string() << ":\n" << slurp(log.string()));
-    REQUIRE(rc == 0);
-}
-
 }  // namespace
 
 TEST_CASE("docs/crosscheck.md read_dump/write_dump: compiled with the vendored ap_types, zero-padded 0b/0d words read right",
@@ -175,7 +155,7 @@ TEST_CASE("docs/crosscheck.md read_dump/write_dump: compiled with the vendored a
         return;
     }
     testsupport::ScratchDir dir("read-dump-snippet");
-    verify_vendor(vendor, dir.path);
+    testsupport::verify_vendor("ap_types", dir.path);
 
     const auto blocks = cpp_blocks_with(slurp(std::string(HLS4PC_SOURCE_DIR) + "/docs/crosscheck.md"), "read_dump(");
     REQUIRE(blocks.size() == 1);

@@ -12,8 +12,10 @@
 
 #include "support/run_cli.hpp"
 #include "support/scratch.hpp"
+#include "support/vendor.hpp"
 
 using testsupport::run_cli;
+using testsupport::shell;
 using testsupport::shell_word;
 using Catch::Matchers::Contains;
 
@@ -23,18 +25,13 @@ namespace fs = std::filesystem;
 
 const std::string kBundledWeights = std::string(HLS4PC_SOURCE_DIR) + "/data/modelnet40_real_pointmlp_lite_w8a8.h5";
 
-// The vendored library and ap_types, verified; "" (and a note) when absent.
-std::string verified_vendor() {
-    const std::string vendor = testsupport::shared_dir() + "/vendor";
-    if (!fs::exists(vendor + "/SHA256SUMS")) return "";
-    const std::string cmd = "cd " + shell_word(vendor) + " && sha256sum --quiet -c SHA256SUMS >/dev/null 2>&1";
-    REQUIRE(std::system(cmd.c_str()) == 0);  // the vendored sources are not what SHA256SUMS says
-    return vendor;
-}
-
-int shell(const std::string& cmd) {
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+// The vendored library and ap_types, verified against SHA256SUMS; "" when absent.
+std::string verified_vendor(const fs::path& scratch) {
+    const fs::path vendor = testsupport::vendor_dir();
+    if (!fs::exists(vendor / "SHA256SUMS") || !fs::exists(vendor / "hls4pc" / "src" / "hls4pc.hpp")) return "";
+    testsupport::verify_vendor("ap_types", scratch);
+    testsupport::verify_vendor("hls4pc", scratch);
+    return vendor.string();
 }
 
 struct Frames {
@@ -97,12 +94,12 @@ std::vector<Frames> golden_dumps(const fs::path& scratch, const std::string& pip
 
 TEST_CASE("export-hls --project: the library's kernels in C simulation match run --dump-dir, every stream",
           "[export][csim]") {
-    const std::string vendor = verified_vendor();
+    const fs::path scratch = testsupport::scratch_dir("hls-project-csim");
+    const std::string vendor = verified_vendor(scratch);
     if (vendor.empty()) {
         WARN("no ../shared/vendor: the C-simulation proof is skipped");
         return;
     }
-    const fs::path scratch = testsupport::scratch_dir("hls-project-csim");
     std::size_t compared = 0;
     SECTION("seeded random weights (RND_ZERO/WRAP, the library's modes), the default folding") {
         const std::string pipeline = "--weight-seed 3";
@@ -123,12 +120,12 @@ TEST_CASE("export-hls --project refuses a foreign non-empty directory", "[export
 }
 
 TEST_CASE("export-hls --project: the synthesis ROM and the packed C-sim words hold the same memory", "[export][csim]") {
-    const std::string vendor = verified_vendor();
+    const fs::path scratch = testsupport::scratch_dir("hls-project-rom");
+    const std::string vendor = verified_vendor(scratch);
     if (vendor.empty()) {
         WARN("no ../shared/vendor: skipped");
         return;
     }
-    const fs::path scratch = testsupport::scratch_dir("hls-project-rom");
     const fs::path project = scratch / "project";
     auto e = run_cli("export-hls --project " + shell_word(project.string()) + " --weight-seed 5");
     INFO(e.err);
