@@ -6,6 +6,7 @@
 split: {ii: 1, depth: 1}
 mvau: {ii: 1, depth: 8}          # read, multiply, adder tree over SIMD, accumulate, write
 relu: {ii: 1, depth: 2}
+requant: {ii: 1, depth: 2}      # ours, as relu: one PIPELINE II=1 loop (round, saturate, register)
 maxpool: {ii: fold, depth: 3}    # the library's MaxPool1D: II = SF (flagged in reports)
 add: {ii: 1, depth: 2}
 dwc: {ii: 1, depth: 1}

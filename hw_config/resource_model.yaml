@@ -59,6 +59,13 @@ relu:
   lut_per_bit: 1.0           # ours: zero mux on the sign + output conversion, a lane
   ff_per_bit: 1.0            # ours: output register, a lane
 
+requant:                     # the simulator's glue after an MVAU (issue 16); FINN has no estimator
+  base_lut: 40               # ours: as relu, the loop's control and handshakes
+  base_ff: 50                # ours: as relu
+  round_lut_per_bit: 1.0     # ours: the rounding adder on the kept bits, a LUT a bit on the carry chain (UG474)
+  saturate_lut_per_bit: 1.0  # ours: the select between x and the saturation bound, a LUT an output bit (the range check folded in)
+  ff_per_bit: 1.0            # ours: output register, a lane
+
 add:
   base_lut: 40               # ours
   base_ff: 50                # ours

@@ -17,6 +17,11 @@ latency_defaults: latency_defaults.yaml
 schedule: as-written
 hls_tool: vivado-hls-2019.2
 operator_latency: operator_latency.yaml
+# The library's MVAUs type their output ap_fixed<W,I,AP_RND_ZERO,AP_WRAP> (spec section 10):
+# where a layer's output format needs other modes (trained weights' RND_CONV/SAT), `requant`
+# emits the accumulator and inserts a <layer>.requant stage, `strict` refuses, `any`
+# simulates the formats as given (docs/library-compat.md).
+library: requant
 
 formats:
   point: ap_fixed<8,2,AP_RND_CONV,AP_SAT>          # input quantizer: coordinates in [-2, 2)

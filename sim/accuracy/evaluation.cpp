@@ -143,13 +143,14 @@ Evaluation evaluate(const graph::Graph& g, const graph::ModelSpec& model, const 
             const auto given = to_reference(fr.grouping);
             const auto ref = fm.run(data.clouds[i], &given, true);
             for (std::size_t k = 0; k < mvaus.size(); ++k) {
-                const auto& st = g.stages[mvaus[k]];
-                const auto& c = std::get<kernels::MvauConfig>(st.config);
+                // The layer's output: the MVAU's, or its requant stage's (the wanted format).
+                const auto& st = g.stages[g.layer_output_stage(mvaus[k])];
+                const int out_frac = g.channels[st.outputs[0]].format.frac_bits();
                 const auto& fixed_values = streams[st.outputs[0]];
                 auto it = ref.layers.find(st.layer);
                 if (it == ref.layers.end() || it->second.size() != fixed_values.size()) continue;
                 for (std::size_t v = 0; v < fixed_values.size(); ++v) {
-                    const double fv = std::ldexp((double)fixed_values[v], -c.output.frac_bits());
+                    const double fv = std::ldexp((double)fixed_values[v], -out_frac);
                     const double d = fv - (double)it->second[v];
                     sum2[k] += d * d;
                     sum2f[k] += (double)it->second[v] * it->second[v];

@@ -92,6 +92,8 @@ void FoldProblem::find_layer_stages(const graph::Graph& g) {
             l->pe_options = divisors(c.out_channels);
             l->simd_options = divisors(c.in_channels);
             l->relu_options = divisors(c.out_channels);
+        } else if (kind == "requant") {
+            if (Layer* l = find_layer(s.layer)) l->requant = s;
         } else if (kind == "relu") {
             if (Layer* l = find_layer(s.layer)) l->relu = s;
         } else if (kind == "maxpool") {
@@ -224,7 +226,13 @@ std::uint64_t FoldProblem::mvau_cycles(const Layer& l, const LayerFold& c) const
     auto& cfg = std::get<kernels::MvauConfig>(n.config);
     cfg.pe = c.pe;
     cfg.simd = c.simd;
-    return timing::latency_model("mvau").schedule(n).busy_cycles();
+    std::uint64_t cyc = timing::latency_model("mvau").schedule(n).busy_cycles();
+    if (l.requant) {  // its lanes are the PE: never slower than the MVAU, counted all the same
+        graph::StageNode r = *l.requant;
+        std::get<kernels::RequantConfig>(r.config).simd = c.pe;
+        cyc = std::max(cyc, timing::latency_model("requant").schedule(r).busy_cycles());
+    }
+    return cyc;
 }
 
 std::uint64_t FoldProblem::relu_cycles(const Layer& l, const LayerFold& c) const {
@@ -257,7 +265,13 @@ Resources FoldProblem::mvau_resources(const Layer& l, const LayerFold& c) const 
     cfg.simd = c.simd;
     n.res_type = c.res_type;
     n.ram_style = c.ram_style;
-    return resources::resource_model_of("mvau").estimate(n, rm_);
+    Resources r = resources::resource_model_of("mvau").estimate(n, rm_);
+    if (l.requant) {
+        graph::StageNode q = *l.requant;
+        std::get<kernels::RequantConfig>(q.config).simd = c.pe;
+        r += resources::resource_model_of("requant").estimate(q, rm_);
+    }
+    return r;
 }
 
 Resources FoldProblem::relu_resources(const Layer& l, int pe, int lanes) const {

@@ -84,6 +84,7 @@ public:
     struct Layer {
         std::string name;
         graph::StageNode mvau;                 // template (the base config's folding)
+        std::optional<graph::StageNode> requant;  // its `<layer>.requant` (lanes = PE), when inserted
         std::optional<graph::StageNode> relu;  // the ReLU whose lanes relu_simd sets (none for the last FC)
         std::optional<graph::StageNode> pool;  // the max-pool fed by that ReLU (its lanes are the ReLU's)
         std::vector<int> pe_options, simd_options, relu_options;  // divisors of C_out, C_in, C_out

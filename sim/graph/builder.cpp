@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "fixed/library_modes.hpp"
 #include "fixed/quantize.hpp"
 #include "util/error.hpp"
 
@@ -98,6 +99,7 @@ private:
 
     Stream mvau(const Stream& in_stream, const std::string& layer, int out_channels, kernels::MvauVariant variant,
                 const fx::Format& default_output);
+    Stream requant(const Stream& acc, const std::string& layer, const fx::Format& wanted);
     Stream relu(const Stream& s, const std::string& layer, const std::string& name);
     Stream block(const Stream& in, const ModelStageSpec& st, BlockPlace place, int b, int width);
     std::pair<Stream, Stream> grouper(const Stream& xyz, const Stream& features, const ModelStageSpec& st, int width);
@@ -184,6 +186,15 @@ Stream Builder::mvau(const Stream& in_stream, const std::string& layer, int out_
     c.output = out.value_or(default_output);
     if (c.acc.width < c.mul.width)
         throw InputError(where + ": accumulator " + c.acc.str() + " is narrower than its products " + c.mul.str());
+    // The library's Output_t converts with RND_ZERO/WRAP only: where the wanted modes would
+    // give other bits, the MVAU emits its accumulator (Q_Out the identity; typed as the
+    // library types it) and a requant stage converts (docs/library-compat.md).
+    const fx::Format wanted = c.output;
+    const bool requantize =
+        h_.library == LibraryMode::Requant &&
+        !fx::library_modes_suffice(wanted, fx::conversion_rounds(c.acc, wanted), fx::conversion_overflows(c.acc, wanted));
+    if (requantize)
+        c.output = fx::Format::make(c.acc.width, c.acc.int_bits, c.acc.is_signed, fx::Quant::RND_ZERO, fx::Overflow::WRAP);
     const Stream in = to_lanes(in_stream, c.simd, layer);
     std::shared_ptr<const kernels::MvauWeights> weights;
     if (!o_.with_weights) {
@@ -205,7 +216,22 @@ Stream Builder::mvau(const Stream& in_stream, const std::string& layer, int out_
     n.res_type = f.res_type;
     n.ram_style = f.ram_style;
     consume(in, id, 0);
-    return Stream{id, 0, c.pe, c.output, out_channels, in.pixels};
+    const Stream mvau_out{id, 0, c.pe, c.output, out_channels, in.pixels};
+    return requantize ? requant(mvau_out, layer, wanted) : mvau_out;
+}
+
+// `<layer>.requant`: the MVAU's accumulator (PE lanes) into the layer's wanted output format.
+Stream Builder::requant(const Stream& acc, const std::string& layer, const fx::Format& wanted) {
+    kernels::RequantConfig c;
+    c.channels = acc.channels;
+    c.simd = acc.lanes;
+    c.input = acc.format;
+    c.output = wanted;
+    const std::string name = layer + ".requant";
+    c.validate(name);
+    const int id = add_stage(node(name, layer, c, 1, 1, acc.pixels, acc.pixels));
+    consume(acc, id, 0);
+    return Stream{id, 0, acc.lanes, wanted, acc.channels, acc.pixels};
 }
 
 Stream Builder::relu(const Stream& s, const std::string& layer, const std::string& name) {
@@ -332,6 +358,7 @@ Graph Builder::build() {
     g_.points = m_.points;
     g_.classes = m_.classes;
     g_.point_format = point_;
+    g_.library = h_.library;
     g_.weights_source = !o_.with_weights            ? "none (timing and resources only)"
                         : !o_.weights_source.empty() ? o_.weights_source
                         : o_.weights_file        ? (o_.weights_file->file.empty() ? o_.weights_file->source

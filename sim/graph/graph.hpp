@@ -21,6 +21,7 @@
 #include "kernels/maxpool.hpp"
 #include "kernels/mvau.hpp"
 #include "kernels/relu.hpp"
+#include "kernels/requant.hpp"
 
 namespace hls4pc::graph {
 
@@ -36,7 +37,7 @@ struct SplitConfig {
 // sim/stages/<kind>.cpp), which names it; a new kind is a new alternative here.
 using StageConfig = std::variant<SplitConfig, kernels::MvauConfig, kernels::ReluConfig, kernels::MaxPoolConfig,
                                  kernels::AddConfig, kernels::DwcConfig, kernels::GrouperConfig,
-                                 kernels::LabelSelectConfig>;
+                                 kernels::LabelSelectConfig, kernels::RequantConfig>;
 const char* kind_name(const StageConfig& c);  // its descriptor's name (sim/stages/registry.cpp)
 
 constexpr int kNoChannel = -1;
@@ -87,9 +88,13 @@ struct Graph {
     int points = 0;
     int classes = 0;
     fx::Format point_format;  // the input quantizer's format (with its modes)
+    LibraryMode library = LibraryMode::Requant;  // the hw config's `library:` (requant stages inserted or not)
     double macs_per_frame() const;
     int stage_index(const std::string& name) const;   // -1 when absent
     int channel_index(const std::string& name) const;
+    // The stage whose output 0 is the layer's output: the MVAU `mvau`, or the `<layer>.requant`
+    // stage it feeds (the layer's output format converted from its accumulator).
+    int layer_output_stage(int mvau) const;
 };
 
 }  // namespace hls4pc::graph

@@ -148,6 +148,10 @@ void read_into(const std::string& path, HwSpec& h, int depth) {
             throw InputError(l->where() + ": " + e.what());
         }
     }
+    {
+        const std::string mode = root.choice("library", library_mode_name(h.library), {"requant", "strict", "any"});
+        h.library = mode == "strict" ? LibraryMode::Strict : mode == "any" ? LibraryMode::Any : LibraryMode::Requant;
+    }
     if (auto f = root.optional_child("fifo")) {
         if (f->has("default_depth")) {
             const std::string v = f->text("default_depth");
@@ -220,6 +224,15 @@ void read_into(const std::string& path, HwSpec& h, int depth) {
 }
 
 }  // namespace
+
+const char* library_mode_name(LibraryMode m) {
+    switch (m) {
+        case LibraryMode::Requant: return "requant";
+        case LibraryMode::Strict: return "strict";
+        case LibraryMode::Any: return "any";
+    }
+    return "?";
+}
 
 const LayerFolding& HwSpec::folding(const std::string& layer) const {
     auto it = layers.find(layer);

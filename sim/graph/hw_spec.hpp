@@ -54,6 +54,14 @@ struct LatencyOverride {
     void apply_to(LatencyParams& l) const;
 };
 
+// Where the library's MVAUs cannot convert into a layer's output format (their Output_t is
+// ap_fixed<W,I,AP_RND_ZERO,AP_WRAP>; docs/library-compat.md): `requant` builds the MVAU with
+// its accumulator as output and inserts a `<layer>.requant` stage converting into the wanted
+// format; `strict` inserts none and refuses any stage the library cannot express; `any`
+// inserts none and simulates the formats as given.
+enum class LibraryMode { Requant, Strict, Any };
+const char* library_mode_name(LibraryMode m);  // "requant", "strict", "any"
+
 struct HwSpec {
     std::string file;
     std::string name;
@@ -75,6 +83,8 @@ struct HwSpec {
     fx::Format distance;
     double distance_inf = 1e4;
     kernels::LfsrConfig lfsr;
+
+    LibraryMode library = LibraryMode::Requant;
 
     std::optional<int> fifo_default_depth;        // unset = auto (sized by a simulation)
     std::map<std::string, int> fifo_depths;       // per channel name, words

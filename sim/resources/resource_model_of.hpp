@@ -37,6 +37,7 @@ const ResourceModelOf& resource_model_of(const std::string& kind);
 std::unique_ptr<ResourceModelOf> make_split_resources();
 std::unique_ptr<ResourceModelOf> make_mvau_resources();
 std::unique_ptr<ResourceModelOf> make_relu_resources();
+std::unique_ptr<ResourceModelOf> make_requant_resources();
 std::unique_ptr<ResourceModelOf> make_maxpool_resources();
 std::unique_ptr<ResourceModelOf> make_add_resources();
 std::unique_ptr<ResourceModelOf> make_dwc_resources();

@@ -31,6 +31,15 @@ struct LaneCoeffs {
     double buffer_ff_max_depth = 0;   // maxpool only: pixel buffer in FF up to this many words
 };
 
+// Requant: a lane's conversion is wiring except where it rounds (an adder on the kept bits)
+// or saturates (a select of the output bits, the range check folded in).
+struct RequantCoeffs {
+    double base_lut = 0, base_ff = 0;
+    double round_lut_per_bit = 0;     // the rounding adder, a kept bit of a lane
+    double saturate_lut_per_bit = 0;  // the saturating select, an output bit of a lane
+    double ff_per_bit = 0;            // the output register, an output bit of a lane
+};
+
 struct DwcCoeffs {
     double base_lut = 0, base_ff = 0;
     double mux_lut_per_bit = 0;  // per bit of each conversion step (FINN's cset_luts)

@@ -1,8 +1,10 @@
 #include "stages/kind_info.hpp"
 
+#include <filesystem>
 #include <sstream>
 
 #include "graph/builder.hpp"
+#include "io/weights_file.hpp"
 #include "resources/resource_model_of.hpp"
 #include "stages/stage_command.hpp"
 #include "systemc/sim_result.hpp"
@@ -115,6 +117,16 @@ std::optional<graph::StageNode> example_stage(const std::string& kind) {
     // With skip connections when the plain model has none: the residual add.
     for (bool skips : {spec.skip_connections, true}) {
         spec.skip_connections = skips;
+        const graph::Graph g = graph::build_graph(spec, hw, b);
+        for (const auto& s : g.stages)
+            if (s.kind() == kind) return s;
+    }
+    // With the formats of the weights `run` uses by default (RND_CONV/SAT outputs): requant.
+    const std::string bundled = std::string(HLS4PC_SOURCE_DIR) + "/data/procedural40/pointmlp_lite_w8a8.h5";
+    if (spec.name == "pointmlp-lite" && std::filesystem::exists(bundled)) {
+        const io::WeightsFile w = io::load_weights_file(bundled);
+        b.weights_file = &w;
+        spec.skip_connections = false;
         const graph::Graph g = graph::build_graph(spec, hw, b);
         for (const auto& s : g.stages)
             if (s.kind() == kind) return s;

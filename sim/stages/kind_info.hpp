@@ -20,7 +20,8 @@ std::string kind_info_text(const graph::StageKindDescriptor& d, const resources:
 // The generated section of docs/stages/<kind>.md (between kGeneratedBegin and kGeneratedEnd).
 std::string kind_info_markdown(const graph::StageKindDescriptor& d);
 // The first stage of this kind in the default configuration (with skip connections when the
-// plain model has none of them), weights not loaded.
+// plain model has none of them; with the bundled weights' formats for requant), weights not
+// loaded.
 std::optional<graph::StageNode> example_stage(const std::string& kind);
 // The doc page's text with its generated section replaced (appended when it has none).
 std::string with_generated_section(const std::string& page, const graph::StageKindDescriptor& d);

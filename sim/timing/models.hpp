@@ -11,6 +11,7 @@ namespace hls4pc::timing {
 std::unique_ptr<LatencyModel> make_split_latency();
 std::unique_ptr<LatencyModel> make_mvau_latency();
 std::unique_ptr<LatencyModel> make_relu_latency();
+std::unique_ptr<LatencyModel> make_requant_latency();
 std::unique_ptr<LatencyModel> make_maxpool_latency();
 std::unique_ptr<LatencyModel> make_add_latency();
 std::unique_ptr<LatencyModel> make_dwc_latency();

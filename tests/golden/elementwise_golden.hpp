@@ -1,4 +1,4 @@
-// Golden ReLU, residual add, max-pools and label select (spec section 4; FINN LabelSelect)
+// Golden ReLU, requant, residual add, max-pools and label select (spec section 4; FINN LabelSelect)
 // in SystemC sc_fix / sc_fxval, written from the definitions. Values are compared as
 // sc_fxval (never as raws), conversions are sc_fix assignments.
 #pragma once
@@ -28,6 +28,14 @@ inline Converted relu(const std::vector<std::int64_t>& in, const Fmt& fin, const
         else
             r.out.push_back(assign_counted(t, x, r.overflows));
     }
+    return r;
+}
+
+// out = Q_Out(x): an sc_fix assignment per value (the requant stage)
+inline Converted requant(const std::vector<std::int64_t>& in, const Fmt& fin, const Fmt& fout) {
+    Converted r;
+    Target t = target(fout);
+    for (std::int64_t raw : in) r.out.push_back(assign_counted(t, val(raw, fin), r.overflows));
     return r;
 }
 

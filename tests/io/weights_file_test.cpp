@@ -166,14 +166,18 @@ TEST_CASE("builder: a weights file's raws and formats are used, misfits are name
     graph::BuildOptions from_file;
     from_file.weights_file = &w;
     const graph::Graph h = graph::build_graph(model, hw, from_file);
-    for (std::size_t i = 0; i < g.stages.size(); ++i)
-        if (g.stages[i].weights) CHECK(g.stages[i].weights->weight_mem == h.stages[i].weights->weight_mem);
+    for (const auto& s : g.stages)  // by name: h has fc1.requant after fc1
+        if (s.weights) CHECK(s.weights->weight_mem == h.stages[h.stage_index(s.name)].weights->weight_mem);
     CHECK(h.weights_source == w.file);
+    // The library's FCMac cannot round to even and saturate: fc1 emits its accumulator and
+    // fc1.requant converts into the file's output format (library: requant, the default).
     const auto& fc1 = std::get<kernels::MvauConfig>(h.stages[h.stage_index("fc1")].config);
-    CHECK(fc1.output.str() == "ap_fixed<8,5,AP_RND_CONV,AP_SAT>");
+    CHECK(fc1.output.width == fc1.acc.width);
+    const auto& rq = std::get<kernels::RequantConfig>(h.stages[h.stage_index("fc1.requant")].config);
+    CHECK(rq.output.str() == "ap_fixed<8,5,AP_RND_CONV,AP_SAT>");
     // The ReLU after it carries that format on to the next layer's input.
-    CHECK(std::get<kernels::ReluConfig>(h.stages[h.stage_index("fc1.relu")].config).output.str() == fc1.output.str());
-    CHECK(std::get<kernels::MvauConfig>(h.stages[h.stage_index("fc2")].config).input.str() == fc1.output.str());
+    CHECK(std::get<kernels::ReluConfig>(h.stages[h.stage_index("fc1.relu")].config).output.str() == rq.output.str());
+    CHECK(std::get<kernels::MvauConfig>(h.stages[h.stage_index("fc2")].config).input.str() == rq.output.str());
 
     auto error = [&](io::WeightsFile bad) {
         graph::BuildOptions b;

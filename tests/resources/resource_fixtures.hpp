@@ -42,6 +42,7 @@ inline hls4pc::resources::ResourceModel round_model() {
     auto& maxpool = m.stage<LaneCoeffs>("maxpool") = lane;
     maxpool.lut_per_bit = 2;
     maxpool.buffer_ff_max_depth = 4;
+    m.stage<RequantCoeffs>("requant") = RequantCoeffs{10, 20, 1, 2, 1};
     m.stage<DwcCoeffs>("dwc") = DwcCoeffs{10, 20, 1, 1};
     m.stage<LabelSelectCoeffs>("label_select") = LabelSelectCoeffs{10, 20, 1, 1, 1};
     auto& g = m.stage<GrouperCoeffs>("grouper");

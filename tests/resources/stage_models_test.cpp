@@ -97,6 +97,29 @@ TEST_CASE("resources: pixel-wise stages by hand", "[resources][stages]") {
     CHECK(r.lut == 138);
     CHECK(r.ff == 148);
 
+    kernels::RequantConfig rq;
+    rq.channels = 64;
+    rq.simd = 4;
+    rq.input = fx::Format::make(32, 20, true, fx::Quant::RND_ZERO, fx::Overflow::WRAP);  // 12 frac bits
+    rq.output = fx::Format::make(8, 5, true, fx::Quant::RND_CONV, fx::Overflow::SAT);    // 3 frac bits
+    n.config = rq;
+    // Rounds (9 bits dropped: a 23-bit adder) and saturates (an 8-bit select), 4 lanes:
+    // LUT 10 + 4 x (1 x 23 + 2 x 8) = 166; FF 20 + 4 x 8 = 52.
+    r = resource_model_of("requant").estimate(n, m);
+    CHECK(r.lut == 166);
+    CHECK(r.ff == 52);
+    rq.output = fx::Format::make(8, 5, true, fx::Quant::TRN, fx::Overflow::SAT);  // truncation is wiring
+    n.config = rq;
+    CHECK(resource_model_of("requant").estimate(n, m).lut == 10 + 4 * 16);
+    rq.output = fx::Format::make(8, 5, true, fx::Quant::RND_CONV, fx::Overflow::WRAP);  // wrapping too
+    n.config = rq;
+    CHECK(resource_model_of("requant").estimate(n, m).lut == 10 + 4 * 23);
+    rq.output = fx::Format::make(40, 28, true, fx::Quant::RND_CONV, fx::Overflow::SAT);  // holds the input
+    n.config = rq;
+    r = resource_model_of("requant").estimate(n, m);
+    CHECK(r.lut == 10);  // neither rounds nor overflows: wires and a register
+    CHECK(r.ff == 20 + 4 * 40);
+
     kernels::AddConfig add;
     add.channels = 64;
     add.simd = 4;

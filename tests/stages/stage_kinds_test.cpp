@@ -42,9 +42,11 @@ std::string read_file(const std::string& path) {
     return s.str();
 }
 
-// The default configuration with skip connections: every kind appears in it.
+// The default configuration with skip connections, and the embedding's output in the
+// trained weights' modes (RND_CONV/SAT: a requant stage after it): every kind appears in it.
 graph::Graph every_kind_graph(bool with_weights) {
-    const graph::HwSpec hw = graph::load_hw_spec(graph::default_hw_path());
+    graph::HwSpec hw = graph::load_hw_spec(graph::default_hw_path());
+    hw.layers["embed"].formats.output = fx::Format::parse("ap_fixed<8,3,AP_RND_CONV,AP_SAT>");
     graph::ModelSpec model = graph::load_model_spec(hw.model);
     model.skip_connections = true;
     graph::BuildOptions b;

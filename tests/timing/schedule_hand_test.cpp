@@ -67,6 +67,30 @@ TEST_CASE("schedules by hand: ReLU (Relu1D, PIPELINE II=1)", "[timing][schedule]
     CHECK(ideal(c, 100, 2) == 102);
 }
 
+TEST_CASE("schedules by hand: requant (the simulator's glue, PIPELINE II=1)", "[timing][schedule]") {
+    kernels::RequantConfig c;
+    c.channels = 64;
+    c.simd = 8;
+    c.input = fx::Format::make(32, 20, true, fx::Quant::RND_ZERO, fx::Overflow::WRAP);  // an accumulator
+    c.output = fx::Format::make(8, 5, true, fx::Quant::RND_CONV, fx::Overflow::SAT);
+    // 512 pixels x 8 words = 4096 trips. A lane: rounding add on the 23 kept bits (-> the 32-bit
+    // row, 2.90 ns) + range compare 23 bits (3.15) + saturating select (2.07) = 8.12 ns.
+    // Vivado HLS: 8.12 <= 8.75, 1 cycle: (4096-1) x 1 + 1 = 4096. Vitis HLS: 8.12 > 7.30, an
+    // iteration of 2 cycles at II 1: 4095 + 2 = 4097. Ideal 4096 + depth 2.
+    CHECK(written(c, 512, 2) == 4096);
+    CHECK(written(c, 512, 2, kVitis) == 4097);
+    CHECK(ideal(c, 512, 2) == 4098);
+    // AP_WRAP: no compare/select, the add alone (2.90 ns) is 1 cycle with both tools.
+    c.output = fx::Format::make(8, 5, true, fx::Quant::RND_CONV, fx::Overflow::WRAP);
+    CHECK(written(c, 512, 2, kVitis) == 4096);
+    // One word a pixel (SIMD = C = 16): 100 pixels, 100 trips; ideal 100 + 2.
+    c.channels = 16;
+    c.simd = 16;
+    CHECK(written(c, 100, 2) == 100);
+    CHECK(written(c, 100, 2, kVitis) == 100);
+    CHECK(ideal(c, 100, 2) == 102);
+}
+
 TEST_CASE("schedules by hand: max-pool (MaxPool1D, PIPELINE II=SF)", "[timing][schedule]") {
     kernels::MaxPoolConfig c;
     c.channels = 64;
