@@ -11,6 +11,10 @@ void add_schedule_options(CLI::App* cmd, session::PipelineOptions& o) {
     cmd->add_option("--hls-tool", o.hls_tool,
                     "the tool whose scheduling the as-written loops follow (default: the hw config's, vivado-hls-2019.2)")
         ->check(CLI::IsMember({"vivado-hls-2019.2", "vitis-hls-2022.2"}));
+    cmd->add_flag("--library-strict", o.library_strict,
+                  "refuse a configuration the published library cannot build as written (the hw config's "
+                  "`library: strict`: no requant stages inserted, every inexpressible stage named; "
+                  "docs/library-compat.md)");
 }
 
 void add_pipeline_options(CLI::App* cmd, session::PipelineOptions& o) {

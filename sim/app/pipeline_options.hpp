@@ -10,7 +10,8 @@
 namespace hls4pc::app {
 
 void add_pipeline_options(CLI::App* cmd, session::PipelineOptions& o);
-// --schedule and --hls-tool alone (fold and sweep, which take their own other options).
+// --schedule, --hls-tool and --library-strict alone (fold and sweep, which take their own
+// other options); add_pipeline_options includes them.
 void add_schedule_options(CLI::App* cmd, session::PipelineOptions& o);
 
 }  // namespace hls4pc::app

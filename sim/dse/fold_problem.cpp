@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "check/library_compat.hpp"
 #include "graph/builder.hpp"
 #include "resources/resource_model_of.hpp"
 #include "timing/estimate.hpp"
@@ -68,6 +69,7 @@ FoldProblem::FoldProblem(graph::ModelSpec model, graph::HwSpec base, resources::
     graph::BuildOptions b;
     b.with_weights = false;
     const graph::Graph g = graph::build_graph(model_, hw_for(minimal_folding()), b);
+    check::enforce_strict_library(g, base_.file);
     find_layer_stages(g);
     find_input_layers(g);
 }

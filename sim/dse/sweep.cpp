@@ -4,6 +4,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "check/library_compat.hpp"
 #include "graph/builder.hpp"
 #include "resources/resource_estimate.hpp"
 #include "systemc/fifo_sizing.hpp"
@@ -23,6 +24,7 @@ SweepRow evaluate_config(const SweepSetup& setup, const ParameterSpace& space, s
         graph::BuildOptions b;
         b.with_weights = false;
         const graph::Graph g = graph::build_graph(setup.model, hw, b);
+        check::enforce_strict_library(g, hw.file);
         const timing::Estimate e = timing::estimate(g);
         row.cycles_per_frame = e.cycles_per_frame;
         row.samples_per_second = e.samples_per_second();

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "check/library_compat.hpp"
 #include "resources/resource_estimate.hpp"
 #include "util/error.hpp"
 #include "resources/resources.hpp"
@@ -19,6 +20,7 @@ Pipeline load_pipeline(const PipelineOptions& o) {
         throw InputError("--schedule '" + o.schedule + "': expected ideal, as-written or report");
     if (!o.hls_tool.empty() && !graph::parse_tool(o.hls_tool))
         throw InputError("--hls-tool '" + o.hls_tool + "': expected vivado-hls-2019.2 or vitis-hls-2022.2");
+    if (o.library_strict) p.hw.library = graph::LibraryMode::Strict;
     p.model = graph::load_model_spec(o.model.empty() ? p.hw.model : o.model);
     if (o.skip_connections) p.model.skip_connections = true;
     if (!o.weights.empty()) {
@@ -44,6 +46,7 @@ graph::Graph build_graph(const Pipeline& p, const PipelineOptions& o, const io::
     b.seed = o.weight_seed;
     b.weights_file = override_weights ? override_weights : p.weights ? &*p.weights : nullptr;
     graph::Graph g = graph::build_graph(p.model, p.hw, b);
+    check::enforce_strict_library(g, o.library_strict ? "--library-strict (" + p.hw.file + ")" : p.hw.file);
     spdlog::info("{} ({}) on {} ({}): {} stages, {} FIFOs, weights {}", p.model.name, p.model.file, p.hw.name,
                  p.hw.file, g.stages.size(), g.channels.size(), g.weights_source);
     return g;
