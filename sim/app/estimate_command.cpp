@@ -8,7 +8,9 @@
 
 #include "app/command.hpp"
 #include "app/pipeline_options.hpp"
+#include "check/library_compat.hpp"
 #include "export/csynth_from_schedule.hpp"
+#include "report/library_compat_report.hpp"
 #include "report/run_report.hpp"
 #include "timing/estimate.hpp"
 #include "util/atomic_file.hpp"
@@ -61,6 +63,7 @@ void add_estimate_command(CLI::App& parent, CommandRun& run) {
             report::print_estimate(std::cout, e, g);
             std::cout << "\n";
             report::print_resources(std::cout, res, o->per_stage);
+            report::print_library_compat(std::cout, g, check::library_compatibility(g));
             if (csynth)
                 std::cout << "\nwrote " << g.stages.size() << " synthesis reports (one a stage, <stage>_csynth.xml) to "
                           << o->write_csynth << "\n";

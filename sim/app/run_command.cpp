@@ -10,7 +10,9 @@
 #include "app/pipeline_options.hpp"
 #include "app/run_outputs.hpp"
 #include "check/dump_directory.hpp"
+#include "check/library_compat.hpp"
 #include "report/accuracy_report.hpp"
+#include "report/library_compat_report.hpp"
 #include "report/resources_report.hpp"
 #include "report/run_report.hpp"
 #include "session/run_session.hpp"
@@ -91,7 +93,11 @@ int run_pipeline(RunCliOptions o) {
     if (dump) dump->commit();
     report::print_run_report(std::cout, s);
     report::print_resources(std::cout, r.resources, false);
-    if (!sweep.empty()) report::print_sweep(std::cout, sweep);
+    report::print_library_compat(std::cout, *r.graph, check::library_compatibility(*r.graph));
+    if (!sweep.empty()) {
+        std::cout << "\n";
+        report::print_sweep(std::cout, sweep);
+    }
     return 0;
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "report/accuracy_report.hpp"
+#include "report/library_compat_report.hpp"
 
 namespace hls4pc::report {
 
@@ -94,6 +95,7 @@ json estimate_json(const timing::Estimate& e, const graph::Graph& g) {
                                {"loops", loops_json(s.loops)},
                                {"notes", s.notes}});
     }
+    j["library_compat"] = library_compat_json(g, check::library_compatibility(g));
     return j;
 }
 
@@ -239,6 +241,7 @@ json run_report_json(const RunSummary& s) {
             j["fifos"].push_back(fj);
         }
     j["fifo_sizing"] = s.fifo_sizing;
+    j["library_compat"] = library_compat_json(g, check::library_compatibility(g));
     return j;
 }
 
