@@ -11,6 +11,7 @@
 //             (coefficients per term; FINN has no FF model — the least certain figure).
 #include <cmath>
 
+#include "kernels/arith_common.hpp"
 #include "resources/resource_model_of.hpp"
 
 namespace hls4pc::resources {
@@ -67,7 +68,11 @@ public:
         // Datapath.
         const double mult_luts = dsp ? 0.0 : multiplier_luts(m.multiplier, wi, ww);
         const double adders = (dsp ? k.dsp_adder_lut_scale : 1.0) * k.adder_lut_per_bit * wa;
-        const double per_pe = simd * (mult_luts + adders) + k.acc_lut_per_bit * wa + k.output_lut_per_bit * wo;
+        // Q_Out's rounding and saturation; none where it is the identity (an MVAU whose
+        // requant stage converts: its output is the accumulator, resources/requant.cpp).
+        const bool converts = !kernels::holds_exactly(c.output, c.acc);
+        const double per_pe =
+            simd * (mult_luts + adders) + k.acc_lut_per_bit * wa + (converts ? k.output_lut_per_bit * wo : 0.0);
         r.lut += k.base_lut + k.lut_scale * pe * per_pe;
         if (dsp) {
             const double d = multiplier_dsps(m.multiplier, wi, ww);

@@ -38,6 +38,17 @@ TEST_CASE("resources: MVAU: weight memory, LUTs, FFs and DSPs by hand", "[resour
     CHECK(r.res.lut == Approx(428));
     CHECK(r.res.ff == Approx(272));
 
+    // The accumulator as output (a requant stage after it converts): Q_Out is the identity, no
+    // output LUTs: LUT 588 - 8 = 580; the output register is 32 bits: FF 304 - 8 + 32 = 328.
+    {
+        graph::StageNode n = mvau_node(64, 64, 1, 2);
+        auto& c = std::get<kernels::MvauConfig>(n.config);
+        c.output = fx::Format::make(c.acc.width, c.acc.int_bits, true, fx::Quant::RND_ZERO, fx::Overflow::WRAP);
+        r = model.estimate_stage(n, m);
+        CHECK(r.res.lut == Approx(580));
+        CHECK(r.res.ff == Approx(328));
+    }
+
     // ram_style block: weights 2 BRAM18, bias 8 b x 64 -> 1 BRAM18; the pixel buffer stays auto (LUTRAM).
     r = model.estimate_stage(mvau_node(64, 64, 1, 2, "block"), m);
     CHECK(r.res.bram18 == 3);
