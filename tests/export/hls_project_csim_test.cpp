@@ -90,23 +90,44 @@ std::vector<Frames> golden_dumps(const fs::path& scratch, const std::string& pip
     return out;
 }
 
-}  // namespace
-
-TEST_CASE("export-hls --project: the library's kernels in C simulation match run --dump-dir, every stream",
-          "[export][csim]") {
-    const fs::path scratch = testsupport::scratch_dir("hls-project-csim");
+// One configuration end to end; the figure is printed for the closing note.
+void prove(const std::string& name, const std::string& pipeline, const fs::path& scratch) {
     const std::string vendor = verified_vendor(scratch);
     if (vendor.empty()) {
         WARN("no ../shared/vendor: the C-simulation proof is skipped");
         return;
     }
-    std::size_t compared = 0;
-    SECTION("seeded random weights (RND_ZERO/WRAP, the library's modes), the default folding") {
-        const std::string pipeline = "--weight-seed 3";
-        compared = csim_matches(scratch, vendor, pipeline, golden_dumps(scratch, pipeline, "strict"), "strict");
-    }
-    WARN("streams x frames identical: " << compared);
+    const std::size_t compared = csim_matches(scratch, vendor, pipeline, golden_dumps(scratch, pipeline, name), name);
+    WARN(name << ": streams x frames identical: " << compared);
+    CHECK(compared > 0);
     fs::remove_all(scratch);
+}
+
+}  // namespace
+
+TEST_CASE("export-hls --project: the library's kernels in C simulation match run --dump-dir, default folding, "
+          "bundled weights with requant stages",
+          "[export][csim]") {
+    prove("default", "--weights " + shell_word(kBundledWeights), testsupport::scratch_dir("hls-project-default"));
+}
+
+TEST_CASE("export-hls --project: the library's kernels in C simulation match run --dump-dir, library-strict "
+          "(seeded RND_ZERO/WRAP weights, no requant)",
+          "[export][csim]") {
+    prove("strict", "--weight-seed 3 --library-strict", testsupport::scratch_dir("hls-project-strict"));
+}
+
+TEST_CASE("export-hls --project: the library's kernels in C simulation match run --dump-dir, another folding "
+          "(PE, SIMD, kNN PEs, DWCs changed)",
+          "[export][csim]") {
+    const fs::path scratch = testsupport::scratch_dir("hls-project-refold");
+    const std::string hw = (scratch / "refold.yaml").string();
+    std::ofstream(hw) << "base: " << HLS4PC_SOURCE_DIR << "/hw_config/zc706_pointmlp_lite.yaml\n"
+                      << "name: csim-refold\nknn: {pes: 2}\nlayers:\n"
+                      << "  embed: {pe: 4, simd: 1}\n  s1.transfer: {pe: 2, simd: 16}\n"
+                      << "  s2.pre0.net1: {pe: 4, simd: 2}\n  s3.pos0.net1: {pe: 4, simd: 8}\n"
+                      << "  fc1: {pe: 2, simd: 4}\n  fc3: {pe: 4, simd: 2}\n";
+    prove("refold", "--hw " + shell_word(hw) + " --weights " + shell_word(kBundledWeights), scratch);
 }
 
 TEST_CASE("export-hls --project refuses a foreign non-empty directory", "[export]") {
