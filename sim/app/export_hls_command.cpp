@@ -7,7 +7,9 @@
 #include "app/command.hpp"
 #include "app/pipeline_options.hpp"
 #include "export/hls_export.hpp"
+#include "check/library_compat.hpp"
 #include "export/hls_project.hpp"
+#include "report/library_compat_report.hpp"
 #include "systemc/fifo_sizing.hpp"
 #include "util/error.hpp"
 #include "timing/estimate.hpp"
@@ -54,6 +56,7 @@ int run_project(const ExportOptions& o) {
               << ", " << g.stages.size() << " stages) to " << o.project
               << "\n  C simulation: AP_TYPES_INCLUDE=<ap_types/include> HLS4PC_SRC=<hls4pc/src> " << o.project
               << "/run_csim.sh DUMP_DIR OUT_DIR\n  vendor tools: " << o.project << "/run_hls.tcl (README.md)\n";
+    report::print_library_compat(std::cout, g, check::library_compatibility(g));
     return 0;
 }
 
@@ -73,6 +76,7 @@ int run_export(const ExportOptions& o) {
               << g.weights_source << ") to " << o.out << ": config.h, weights.h, <layer>_params.h, hex/, "
               << hls::kExportManifest << "\n  expected " << e.cycles_per_frame << " cycles a frame (bottleneck "
               << e.bottleneck << "), latency " << e.latency_cycles << " cycles\n";
+    report::print_library_compat(std::cout, g, check::library_compatibility(g));
     return 0;
 }
 }  // namespace

@@ -16,6 +16,8 @@ std::string config_header(const graph::Graph& g, const timing::Estimate& e) {
         << g.weights_source << ".\n"
         << "// Formats: X_BITS, X_INT, X_Q, X_O spell ap_fixed<X_BITS, X_INT, X_Q, X_O> (ap_ufixed when "
            "X_SIGNED is 0).\n"
+        << "// The library's kernels take no X_Q/X_O (they hard-code AP_RND_ZERO, AP_WRAP); where a format's modes\n"
+        << "// matter, a requant stage (glue) applies them (docs/library-compat.md).\n"
         << "// Cycles: the simulator's latency models (docs/estimate.md), to compare with C/RTL co-simulation.\n"
         << "#pragma once\n\n";
     // The ap_types refuse words wider than AP_INT_MAX_W (1024 unless raised before the first

@@ -52,9 +52,6 @@ std::string parameter_list(const StageEmitter& e) {
 
 StageCode emit_stage(const graph::Graph& g, const graph::StageNode& s) {
     const auto& kind = graph::stage_kind_of(s.config);
-    if (!kind.hls_stage)
-        throw InputError("export-hls --project: stage '" + s.name + "': kind " + kind.name +
-                         " has no HLS project stage yet");
     std::vector<int> in_bits, out_bits;
     for (int c : s.inputs) in_bits.push_back(g.channels.at((std::size_t)c).width_bits());
     for (int c : s.outputs) out_bits.push_back(c < 0 ? 0 : g.channels.at((std::size_t)c).width_bits());

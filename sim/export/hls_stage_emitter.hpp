@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "fixed/format.hpp"
+#include "fixed/library_modes.hpp"
 
 namespace hls4pc::hls {
 
@@ -53,16 +54,9 @@ public:
     static std::string word_stream(int bits) { return "hls::stream<ap_uint<" + std::to_string(bits) + "> >"; }
     // The C++ type of a format: ap_fixed<W,I,Q,O> / ap_ufixed<...> / ap_uint<W>.
     static std::string type(const fx::Format& f) { return f.str(); }
-    // The library's width and integer-bit template parameters are `short unsigned`: a format
-    // with negative integer bits travels as the equal-valued ap_fixed<W-I, 0> (the same
-    // fraction bits, raws sign-extended). Others unchanged.
-    static fx::Format storage(const fx::Format& f) {
-        if (f.int_bits >= 0) return f;
-        fx::Format w = f;
-        w.width = f.width - f.int_bits;
-        w.int_bits = 0;
-        return w;
-    }
+    // A format as the library's `short unsigned` width/integer parameters take it: with
+    // negative integer bits the equal-valued ap_fixed<W-I,0> (fx::library_storage_format).
+    static fx::Format storage(const fx::Format& f) { return fx::library_storage_format(f); }
 
 private:
     std::string stage_, ident_;

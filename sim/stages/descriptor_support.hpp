@@ -65,7 +65,7 @@ graph::StageKindDescriptor describe(graph::StageKindDocs docs, std::unique_ptr<t
                                     void (*hls_defines)(hls::Defines&, const graph::StageNode&),
                                     graph::StageNode (*calibration_stage)(io::ConfigNode&),
                                     const std::vector<StageCommandVariant>& stage_command,
-                                    void (*hls_stage)(hls::StageEmitter&, const graph::StageNode&) = nullptr) {
+                                    void (*hls_stage)(hls::StageEmitter&, const graph::StageNode&)) {
     graph::StageKindDescriptor d;
     static_cast<graph::StageKindDocs&>(d) = std::move(docs);
     d.latency = latency.release();

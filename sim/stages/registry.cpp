@@ -26,6 +26,7 @@ void check_complete(const StageKindDescriptor& d) {
         {"resource model", d.resources != nullptr},
         {"kernel", d.make_kernel != nullptr},
         {"HLS export block", d.hls_defines != nullptr},
+        {"HLS project stage", d.hls_stage != nullptr},
         {"calibration stage", d.calibration_stage != nullptr},
         {"stage command variants", d.stage_command != nullptr && !d.stage_command->empty()},
         {"ports", !d.inputs.empty() && !d.outputs.empty()},

@@ -70,6 +70,15 @@ const std::vector<StageCommandVariant> kCommand = {
     {"default", "requantize SIMD lanes: out = Q_Out(x)", false, false, false, run_requant, true, {}},
 };
 
+// Glue: the conversion the library's MVAU cannot do (hls4pc_glue::requant).
+void requant_hls_stage(hls::StageEmitter& e, const graph::StageNode& s) {
+    const auto& c = std::get<kernels::RequantConfig>(s.config);
+    const std::uint64_t words = s.pixels_in * (std::uint64_t)c.fold();
+    e.line("hls4pc_glue::requant<" + std::to_string(words) + ", " + std::to_string(c.simd) + ", " + c.input.str() + ", " +
+           std::to_string(c.input.width) + ", " + c.output.str() + ", " + std::to_string(c.output.width) +
+           ">(in0, out0);");
+}
+
 }  // namespace
 }  // namespace hls4pc::stages
 
@@ -96,6 +105,6 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
          {"in_bits", "int", "32", "input lane width (ap_fixed<in_bits, in_bits/2>)"},
          {"out_bits", "int", "8", "output lane width (ap_fixed<out_bits, 3, AP_RND_CONV, AP_SAT>)"}}},
         timing::make_requant_latency(), resources::make_requant_resources(), stages::requant_defines,
-        stages::requant_calibration, stages::kCommand);
+        stages::requant_calibration, stages::kCommand, stages::requant_hls_stage);
     return d;
 }

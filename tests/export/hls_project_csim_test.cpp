@@ -3,6 +3,8 @@
 // SHA256SUMS), run on real ModelNet40 frames and bundled frames, and every stream it writes
 // must be identical to `run --dump-dir` (crosscheck --require-all exit 0). The simulator's
 // code is not in the loop: the C simulation is the library's kernels plus the exported glue.
+// Frames: 2 real + 2 bundled for the default configuration, 1 + 1 for the two others (each
+// C-simulated frame is ~20 s of ap_fixed arithmetic; CI's 30 minutes).
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -69,19 +71,23 @@ std::size_t csim_matches(const fs::path& scratch, const std::string& vendor, con
     return compared;
 }
 
-std::vector<Frames> golden_dumps(const fs::path& scratch, const std::string& pipeline, const std::string& name) {
+// `frames` real ModelNet40 frames (when ../shared has them) and `frames` bundled ones.
+std::vector<Frames> golden_dumps(const fs::path& scratch, const std::string& pipeline, const std::string& name,
+                                 int frames) {
     std::vector<Frames> out;
     const std::string real = testsupport::shared_dir() + "/data/modelnet40-real/ply_data_test0.h5";
     // The bundled frames through their list file: `run` on the bundled directory itself would
     // also take the bundled weights, and the pipeline's weights must be the project's.
     const std::string bundled = std::string(HLS4PC_SOURCE_DIR) + "/data/procedural40/test_files.txt";
     std::vector<std::pair<std::string, std::string>> data = {
-        {"--data " + shell_word(bundled) + " --limit 2", "2 bundled procedural40 frames"}};
-    if (fs::exists(real)) data.insert(data.begin(), {"--data " + shell_word(real) + " --limit 2", "2 real ModelNet40 frames"});
+        {"--data " + shell_word(bundled), std::to_string(frames) + " bundled procedural40 frame(s)"}};
+    if (fs::exists(real))
+        data.insert(data.begin(), {"--data " + shell_word(real), std::to_string(frames) + " real ModelNet40 frame(s)"});
     else WARN("no " << real << ": the C simulation runs on bundled frames only");
     for (std::size_t i = 0; i < data.size(); ++i) {
         const fs::path d = scratch / ("golden-" + name + "-" + std::to_string(i));
-        auto r = run_cli("run --functional --no-float --frames 2 " + data[i].first + " --dump-dir " +
+        auto r = run_cli("run --functional --no-float --frames " + std::to_string(frames) + " --limit " +
+                         std::to_string(frames) + " " + data[i].first + " --dump-dir " +
                          shell_word(d.string()) + " " + pipeline);
         INFO(r.err);
         REQUIRE(r.exit_code == 0);
@@ -91,13 +97,13 @@ std::vector<Frames> golden_dumps(const fs::path& scratch, const std::string& pip
 }
 
 // One configuration end to end; the figure is printed for the closing note.
-void prove(const std::string& name, const std::string& pipeline, const fs::path& scratch) {
+void prove(const std::string& name, const std::string& pipeline, const fs::path& scratch, int frames) {
     const std::string vendor = verified_vendor(scratch);
     if (vendor.empty()) {
         WARN("no ../shared/vendor: the C-simulation proof is skipped");
         return;
     }
-    const std::size_t compared = csim_matches(scratch, vendor, pipeline, golden_dumps(scratch, pipeline, name), name);
+    const std::size_t compared = csim_matches(scratch, vendor, pipeline, golden_dumps(scratch, pipeline, name, frames), name);
     WARN(name << ": streams x frames identical: " << compared);
     CHECK(compared > 0);
     fs::remove_all(scratch);
@@ -108,13 +114,13 @@ void prove(const std::string& name, const std::string& pipeline, const fs::path&
 TEST_CASE("export-hls --project: the library's kernels in C simulation match run --dump-dir, default folding, "
           "bundled weights with requant stages",
           "[export][csim]") {
-    prove("default", "--weights " + shell_word(kBundledWeights), testsupport::scratch_dir("hls-project-default"));
+    prove("default", "--weights " + shell_word(kBundledWeights), testsupport::scratch_dir("hls-project-default"), 2);
 }
 
 TEST_CASE("export-hls --project: the library's kernels in C simulation match run --dump-dir, library-strict "
           "(seeded RND_ZERO/WRAP weights, no requant)",
           "[export][csim]") {
-    prove("strict", "--weight-seed 3 --library-strict", testsupport::scratch_dir("hls-project-strict"));
+    prove("strict", "--weight-seed 3 --library-strict", testsupport::scratch_dir("hls-project-strict"), 1);
 }
 
 TEST_CASE("export-hls --project: the library's kernels in C simulation match run --dump-dir, another folding "
@@ -127,7 +133,7 @@ TEST_CASE("export-hls --project: the library's kernels in C simulation match run
                       << "  embed: {pe: 4, simd: 1}\n  s1.transfer: {pe: 2, simd: 16}\n"
                       << "  s2.pre0.net1: {pe: 4, simd: 2}\n  s3.pos0.net1: {pe: 4, simd: 8}\n"
                       << "  fc1: {pe: 2, simd: 4}\n  fc3: {pe: 4, simd: 2}\n";
-    prove("refold", "--hw " + shell_word(hw) + " --weights " + shell_word(kBundledWeights), scratch);
+    prove("refold", "--hw " + shell_word(hw) + " --weights " + shell_word(kBundledWeights), scratch, 1);
 }
 
 TEST_CASE("export-hls --project refuses a foreign non-empty directory", "[export]") {
