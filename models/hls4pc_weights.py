@@ -1,8 +1,10 @@
 """Helpers shared by the Python model tools (models/import_npz.py, models/train_pointmlp_lite.py).
 
 - the weights HDF5 of docs/weights-format.md (schema "hls4pc-weights/1"): write_weights / read_weights
-- fixed-point quantisation as Vivado HLS does it for AP_RND_CONV + AP_SAT: quantize, dequantize,
-  pow2_int_bits (the smallest integer bits for a power-of-two per-tensor scale), format strings
+- fixed-point quantisation as Vivado HLS does it (spec section 1; AP_RND_CONV + AP_SAT by default,
+  any quantization mode and AP_SAT / AP_SAT_ZERO / AP_WRAP on request): quantize, requantize (an
+  integer raw into a format with fewer fraction bits), dequantize, pow2_int_bits (the smallest
+  integer bits for a power-of-two per-tensor scale), format strings
 - the hardware's uniform random sampling (spec section 5): lfsr_step, urs_indices
 - the MVAU layer list of a model yaml (docs/model-config.md): load_model, model_layers
 
@@ -51,17 +53,98 @@ def raw_range(W, signed=True):
     return 0, (1 << W) - 1
 
 
-def quantize(x, W, I, signed=True):
-    """Raws (int64) of x in ap_fixed<W,I,AP_RND_CONV,AP_SAT>: round to nearest, ties to even, then
-    saturate. NaN/Inf are rejected (spec section 1)."""
+# The modes this project's tools write by default, and the ones the published library's MVAU
+# kernels hard-code for every internal and output type (spec section 10).
+DEFAULT_MODES = ("AP_RND_CONV", "AP_SAT")
+LIBRARY_MODES = ("AP_RND_ZERO", "AP_WRAP")
+QUANT_MODES = ("AP_TRN", "AP_TRN_ZERO", "AP_RND", "AP_RND_ZERO", "AP_RND_MIN_INF", "AP_RND_INF", "AP_RND_CONV")
+OVERFLOW_MODES = ("AP_SAT", "AP_SAT_ZERO", "AP_WRAP")  # of spec section 1, the ones implemented here
+
+
+def _mode(m, known, what):
+    m = m if m.startswith("AP_") else "AP_" + m
+    if m not in known:
+        raise ValueError("%s mode %s: expected one of %s" % (what, m, ", ".join(known)))
+    return m
+
+
+def round_float(r, q="AP_RND_CONV"):
+    """r (float64, already scaled to units of the target LSB) -> the integer (as float64) that
+    the quantization mode q picks (spec section 1)."""
+    q = _mode(q, QUANT_MODES, "quantization")
+    r = np.asarray(r, dtype=np.float64)
+    if q == "AP_RND_CONV":
+        return np.rint(r)  # half to even
+    if q == "AP_TRN":
+        return np.floor(r)
+    if q == "AP_TRN_ZERO":
+        return np.trunc(r)
+    if q == "AP_RND":
+        return np.floor(r + 0.5)  # ties toward +inf
+    if q == "AP_RND_MIN_INF":
+        return np.ceil(r - 0.5)  # ties toward -inf
+    if q == "AP_RND_ZERO":
+        return np.copysign(np.ceil(np.abs(r) - 0.5), r)  # ties toward zero
+    return np.copysign(np.floor(np.abs(r) + 0.5), r)  # AP_RND_INF: ties away from zero
+
+
+def overflow_raw(raw, W, signed=True, o="AP_SAT"):
+    """Integer raws (int64) -> the W-bit raws that the overflow mode o gives (spec section 1)."""
+    o = _mode(o, OVERFLOW_MODES, "overflow")
+    raw = np.asarray(raw, dtype=np.int64)
+    lo, hi = raw_range(W, signed)
+    if o == "AP_SAT":
+        return np.clip(raw, lo, hi)
+    if o == "AP_SAT_ZERO":
+        return np.where((raw < lo) | (raw > hi), 0, raw)
+    # AP_WRAP: keep the low W bits (two's complement when signed)
+    return ((raw - lo) & ((1 << W) - 1)) + lo
+
+
+def quantize(x, W, I, signed=True, q="AP_RND_CONV", o="AP_SAT"):
+    """Raws (int64) of x in ap_fixed<W,I,q,o> (default AP_RND_CONV, AP_SAT: round to nearest,
+    ties to even, then saturate). NaN/Inf are rejected (spec section 1)."""
     x = np.asarray(x, dtype=np.float64)
     if not np.all(np.isfinite(x)):
         raise ValueError("quantize: NaN or Inf in the input")
     F = W - I
     lo, hi = raw_range(W, signed)
     # x * 2^F is exact in float64 (a power-of-two scale); np.rint rounds half to even.
-    r = np.rint(np.ldexp(x, F))
-    return np.clip(r, lo, hi).astype(np.int64)
+    r = round_float(np.ldexp(x, F), q)
+    if o == "AP_SAT" or o == "SAT":
+        return np.clip(r, lo, hi).astype(np.int64)
+    if r.size and np.abs(r).max() >= 2.0 ** 62:
+        raise ValueError("quantize: a value beyond 2^62 raws of ap_fixed<%d,%d>" % (W, I))
+    return overflow_raw(r.astype(np.int64), W, signed, o)
+
+
+def requantize(raw, shift, W, signed=True, q="AP_RND_CONV", o="AP_SAT"):
+    """Integer raws (int64) with `shift` more fraction bits than the target -> raws of the W-bit
+    target: the quantization mode q on the dropped bits (exact integer arithmetic), then the
+    overflow mode o. shift <= 0 widens (exact), before the overflow mode."""
+    q = _mode(q, QUANT_MODES, "quantization")
+    raw = np.asarray(raw, dtype=np.int64)
+    if shift <= 0:
+        return overflow_raw(raw << (-shift), W, signed, o)
+    fl = raw >> shift  # floor
+    rem = raw - (fl << shift)  # 0 <= rem < 2^shift
+    half = 1 << (shift - 1)
+    neg = raw < 0
+    if q == "AP_TRN":
+        up = np.zeros(raw.shape, bool)
+    elif q == "AP_TRN_ZERO":
+        up = neg & (rem != 0)
+    elif q == "AP_RND":
+        up = rem >= half
+    elif q == "AP_RND_ZERO":
+        up = (rem > half) | ((rem == half) & neg)
+    elif q == "AP_RND_MIN_INF":
+        up = rem > half
+    elif q == "AP_RND_INF":
+        up = (rem > half) | ((rem == half) & ~neg)
+    else:  # AP_RND_CONV
+        up = (rem > half) | ((rem == half) & ((fl & 1) == 1))
+    return overflow_raw(fl + up.astype(np.int64), W, signed, o)
 
 
 def dequantize(raw, W, I):

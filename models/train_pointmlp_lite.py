@@ -3,7 +3,8 @@
 
     /usr/bin/python3 models/train_pointmlp_lite.py --data DIR|LIST [--test DIR|LIST] --out W.h5 \
         [--model models/pointmlp_lite.yaml] [--epochs 20] [--qat-epochs E/3] [--batch 16] [--lr 2e-3] \
-        [--threads 2] [--seed 1] [--rotate none|up] [--verify N]
+        [--threads 2] [--seed 1] [--rotate none|up] [--verify N] [--library-modes]
+    /usr/bin/python3 models/train_pointmlp_lite.py --from W0.h5 --data DIR|LIST --out W.h5 [--library-modes] [--verify N]
 
 The forward mirrors the hardware (docs/training.md, spec sections 3, 5, 7, 9):
 - the first `points` (512) points of each cloud, quantised to the point format
@@ -16,8 +17,9 @@ The forward mirrors the hardware (docs/training.md, spec sections 3, 5, 7, 9):
 - every MVAU: y = x W^T + b (1x1 conv or FC), BN, ReLU; max over K after the pre blocks; global
   max; classifier 256 -> 512 -> 256 -> 40 (BN + ReLU, dropout 0.5 in training).
 
-Quantisation (fake-quant with straight-through gradients, round half to even, saturation; the
-same arithmetic as AP_RND_CONV / AP_SAT):
+Quantisation (fake-quant with straight-through gradients; by default round half to even and
+saturation, the same arithmetic as AP_RND_CONV / AP_SAT; with --library-modes round half toward
+zero and wrap-around, AP_RND_ZERO / AP_WRAP, see below):
 - weights: BN folded into the weights and bias (w' = w g / sqrt(v + eps), b' = (b - m) g /
   sqrt(v + eps) + beta), per-tensor power-of-two scale, 8 bits (ap_fixed<8,Iw>);
 - bias: 16 bits, ap_fixed<16,Ib> with Ib >= 16 - (accumulator fraction bits), so the hardware's
@@ -29,8 +31,23 @@ permanently into the weights (running statistics), the activation scales are cal
 frozen, and `qat_epochs` epochs fine-tune the folded, fake-quantised network. The fake-quant
 forward is then the hardware's integer arithmetic exactly (all sums are integers below 2^24 in
 units of the accumulator's LSB, so float32 holds them exactly); --verify N re-runs N test clouds
-through an independent numpy integer model read back from the exported HDF5 and reports the
-agreement.
+through an independent numpy integer model read back from the exported HDF5 (with the
+quantization and overflow modes of the formats it reads) and reports the agreement.
+
+--library-modes: the published library's MVAU kernels hard-code every internal and output type as
+ap_fixed<W,I,AP_RND_ZERO,AP_WRAP> (spec section 10). With this flag every MVAU format written
+(weight, bias, mul, acc, output, and so every input format but embed's, which is the point
+format) carries those modes, the weights and biases are rounded half toward zero, and the
+activations' fake-quant is the kernel's Q_Out: round half toward zero, keep the low 8 bits (two's
+complement), then ReLU (a separate stage, after the wrap); straight-through gradient where the
+rounded value is inside the range (and > 0 with ReLU), zero where it wraps. The point format
+stays ap_fixed<8,1,AP_RND_CONV,AP_SAT> (the host's input quantizer, not an MVAU type). The
+accumulator never wraps (sums below 2^24 LSBs). Default: AP_RND_CONV / AP_SAT, as before.
+
+--from W0.h5: no training. The folded float weights of W0.h5 (weight_float/bias_float) are
+re-quantised and exported with W0's widths and integer bits (weight, bias and activation formats)
+and this run's modes -- e.g. the RND_CONV/SAT-trained model on the library's kernels without
+retraining -- then evaluated (float and fake-quant) and verified like a trained one.
 """
 
 import argparse
@@ -136,19 +153,49 @@ def augment(x, rng, rotate):
 # ---------------------------------------------------------------------------------------------
 
 
-def fq(x, W, I, signed=True):
-    """Values of x in ap_fixed<W,I,AP_RND_CONV,AP_SAT> (torch.round is half-to-even)."""
-    Fb = W - I
+def round_t(r, q):
+    """r (a tensor in units of the target LSB) -> the integer the quantization mode q picks: AP_RND_CONV
+    (torch.round: half to even) or AP_RND_ZERO (nearest, ties toward zero: sign(r) ceil(|r| - 0.5),
+    exact in float32 for the integers of these networks, |r| < 2^23)."""
+    if q == "AP_RND_CONV":
+        return torch.round(r)
+    if q == "AP_RND_ZERO":
+        return torch.copysign(torch.ceil(r.abs() - 0.5), r)
+    raise ValueError("fake-quant: quantization mode %s is not implemented (AP_RND_CONV, AP_RND_ZERO)" % q)
+
+
+def overflow_t_(r, W, signed, o):
+    """Integer-valued tensor r -> W-bit raws by the overflow mode o (in place): AP_SAT clamps,
+    AP_WRAP keeps the low W bits (two's complement when signed: ((r - lo) mod 2^W) + lo, exact in
+    float32 below 2^24)."""
     lo, hi = hw.raw_range(W, signed)
-    return torch.clamp(torch.round(x * (2.0 ** Fb)), lo, hi) * (2.0 ** -Fb)
+    if o == "AP_SAT":
+        return r.clamp_(lo, hi)
+    if o == "AP_WRAP":
+        return r.sub_(lo).remainder_(float(1 << W)).add_(lo)
+    raise ValueError("fake-quant: overflow mode %s is not implemented (AP_SAT, AP_WRAP)" % o)
 
 
-def fq_ste(x, W, I, signed=True):
-    """Fake-quant, straight-through inside the range, zero gradient where it saturates."""
+def fq(x, W, I, signed=True, modes=hw.DEFAULT_MODES):
+    """Values of x in ap_fixed<W,I,Q,O>, (Q, O) = modes: AP_RND_CONV/AP_SAT by default
+    (torch.round is half-to-even), or AP_RND_ZERO and/or AP_WRAP."""
     Fb = W - I
+    if tuple(modes) == hw.DEFAULT_MODES:
+        lo, hi = hw.raw_range(W, signed)
+        return torch.clamp(torch.round(x * (2.0 ** Fb)), lo, hi) * (2.0 ** -Fb)
+    return overflow_t_(round_t(x * (2.0 ** Fb), modes[0]), W, signed, modes[1]) * (2.0 ** -Fb)
+
+
+def fq_ste(x, W, I, signed=True, modes=hw.DEFAULT_MODES):
+    """Fake-quant, straight-through inside the range, zero gradient where it saturates (with
+    AP_WRAP: straight-through everywhere; the weights and biases it is used for never leave
+    their range, their integer bits come from their maximum)."""
+    Fb = W - I
+    if modes[1] == "AP_WRAP":
+        return x + (fq(x, W, I, signed, modes) - x).detach()
     lo, hi = hw.raw_range(W, signed)
     xc = torch.clamp(x, lo * 2.0 ** -Fb, hi * 2.0 ** -Fb)
-    return xc + (fq(xc, W, I, signed) - xc).detach()
+    return xc + (fq(xc, W, I, signed, modes) - xc).detach()
 
 
 def point_quant(x):
@@ -197,25 +244,38 @@ def gather(x, idx):
 
 
 class ActQuant(torch.autograd.Function):
-    """[ReLU +] fake-quant into ap_fixed<W,I,AP_RND_CONV,AP_SAT> in few passes over the tensor
-    (this CPU is memory bound on element-wise ops); straight-through gradient where the value
-    is inside the range (and > 0 with ReLU), zero elsewhere."""
+    """Fake-quant into ap_fixed<W,I,Q,O> [+ ReLU] in few passes over the tensor (this CPU is
+    memory bound on element-wise ops); straight-through gradient where the rounded value is
+    inside the range (and > 0 with ReLU), zero elsewhere.
+
+    (Q, O) = AP_RND_CONV/AP_SAT (default): round half to even, saturate; ReLU commutes with it.
+    AP_RND_ZERO/AP_WRAP (the library's MVAU, --library-modes): round half toward zero, keep the
+    low W bits, then ReLU -- in this order, as the hardware's MVAU writes Q_Out(acc) and the ReLU
+    stage follows: a pre-activation below the range can wrap to a positive value, one above it
+    to a negative one (then 0)."""
 
     @staticmethod
-    def forward(ctx, y, W, I, relu):
+    def forward(ctx, y, W, I, relu, modes=hw.DEFAULT_MODES):
         Fb = W - I
         lo, hi = hw.raw_range(W)
-        if relu:
-            lo = 0
-        q = torch.mul(y, 2.0 ** Fb).round_().clamp_(lo, hi)
-        mask = (q > lo) & (q < hi)
+        if tuple(modes) == hw.DEFAULT_MODES:
+            if relu:
+                lo = 0
+            q = torch.mul(y, 2.0 ** Fb).round_().clamp_(lo, hi)
+            mask = (q > lo) & (q < hi)
+        else:
+            q = round_t(torch.mul(y, 2.0 ** Fb), modes[0])
+            mask = (q > (0 if relu else lo)) & (q < hi)
+            overflow_t_(q, W, True, modes[1])
+            if relu:
+                q.clamp_min_(0)
         ctx.save_for_backward(mask)
         return q.mul_(2.0 ** -Fb)
 
     @staticmethod
     def backward(ctx, g):
         (mask,) = ctx.saved_tensors
-        return g * mask, None, None, None
+        return g * mask, None, None, None, None
 
 
 class Mvau(torch.nn.Module):
@@ -227,9 +287,10 @@ class Mvau(torch.nn.Module):
     s = gamma / sqrt(var_y + eps), var_y = diag(W Cov(x) W^T) -- the same function as
     nn.BatchNorm1d with batch statistics, without element-wise passes over the output."""
 
-    def __init__(self, name, c_in, c_out, bn=True, relu=True):
+    def __init__(self, name, c_in, c_out, bn=True, relu=True, modes=hw.DEFAULT_MODES):
         super().__init__()
         self.name, self.c_in, self.c_out, self.relu = name, c_in, c_out, relu
+        self.modes = tuple(modes)  # (Q, O) of every format of the layer (weight ... output)
         bound = 1.0 / math.sqrt(c_in)
         self.weight = torch.nn.Parameter(torch.empty(c_out, c_in).uniform_(-bound, bound))
         self.bias = torch.nn.Parameter(torch.empty(c_out).uniform_(-bound, bound))
@@ -238,6 +299,7 @@ class Mvau(torch.nn.Module):
         self.register_buffer("amax_seen", torch.zeros((), dtype=torch.bool))
         self.in_fmt = None   # (W, I) of the input stream, set by the network
         self.out_I = None    # frozen activation integer bits (None: from amax)
+        self.w_I = self.b_I = None  # fixed weight / bias integer bits (None: from the maxima; --from)
         self.track = True    # update amax in this forward (the training loop thins it out)
 
     def folded(self):
@@ -254,9 +316,13 @@ class Mvau(torch.nn.Module):
         self.bn = None
 
     def weight_I(self, w):
+        if self.w_I is not None:
+            return self.w_I
         return hw.pow2_int_bits(float(w.detach().abs().max()), WEIGHT_BITS)
 
     def bias_I(self, b, Iw):
+        if self.b_I is not None:
+            return self.b_I
         f_acc = (self.in_fmt[0] - self.in_fmt[1]) + (WEIGHT_BITS - Iw)
         return max(hw.pow2_int_bits(float(b.detach().abs().max()), BIAS_BITS), BIAS_BITS - f_acc)
 
@@ -293,8 +359,8 @@ class Mvau(torch.nn.Module):
         if quant:
             w, b = self.folded()
             Iw = self.weight_I(w)
-            w = fq_ste(w, WEIGHT_BITS, Iw)
-            b = fq_ste(b, BIAS_BITS, self.bias_I(b, Iw))
+            w = fq_ste(w, WEIGHT_BITS, Iw, modes=self.modes)
+            b = fq_ste(b, BIAS_BITS, self.bias_I(b, Iw), modes=self.modes)
         elif self.bn is not None and self.training:
             w, b = self.batch_folded(x2)
         else:
@@ -309,16 +375,18 @@ class Mvau(torch.nn.Module):
                     self.amax.copy_(m.clamp_min(0))
                     self.amax_seen.fill_(True)
         if quant:
-            y = ActQuant.apply(y, ACT_BITS, self.act_I(), self.relu)
+            y = ActQuant.apply(y, ACT_BITS, self.act_I(), self.relu, self.modes)
         elif self.relu:
             y = F.relu(y, inplace=True)
         return y.reshape(*shp[:-1], self.c_out)
 
 
 class PointMLPLite(torch.nn.Module):
-    def __init__(self, model):
+    def __init__(self, model, modes=hw.DEFAULT_MODES):
+        """modes: (Q, O) of every MVAU format (the point format stays AP_RND_CONV/AP_SAT)."""
         super().__init__()
         self.spec = model
+        self.modes = tuple(modes)
         self.layer_list = hw.model_layers(model)
         self.stages = hw.model_stages(model)
         self.points = int(model["points"])
@@ -327,7 +395,7 @@ class PointMLPLite(torch.nn.Module):
         for L in self.layer_list:
             last = L["name"] == fcs[-1]
             self.layers[L["name"].replace(".", "_")] = Mvau(L["name"], L["c_in"], L["c_out"], bn=not last,
-                                                            relu=not last)
+                                                            relu=not last, modes=self.modes)
         for st in self.stages:
             self.register_buffer("urs_" + st["name"], torch.from_numpy(hw.urs_indices(st["N"], st["G"])))
         self.dropout = torch.nn.Dropout(0.5)
@@ -392,25 +460,34 @@ class PointMLPLite(torch.nn.Module):
 
 
 def export_layers(net):
+    """Every layer's raws and formats. Each format carries the layer's modes (net.modes), except
+    embed's input_format, which is the point format (the stream's format, AP_RND_CONV/AP_SAT:
+    the host's input quantizer, not an MVAU type)."""
     net.set_formats()
     out = {}
+    point = hw.fmt(POINT_W, POINT_I)
     with torch.no_grad():
-        for m in net.ordered():
-            w, b = m.folded()
-            w = w.double().numpy()
-            b = b.double().numpy()
-            Iw = hw.pow2_int_bits(np.abs(w).max(), WEIGHT_BITS)
+        for idx, m in enumerate(net.ordered()):
+            w_t, b_t = m.folded()
+            Iw = m.weight_I(w_t)  # = pow2_int_bits(max|w|, 8), or the --from file's
+            Ib = m.bias_I(b_t, Iw)
+            w = w_t.double().numpy()
+            b = b_t.double().numpy()
             f_acc = (m.in_fmt[0] - m.in_fmt[1]) + (WEIGHT_BITS - Iw)
-            Ib = max(hw.pow2_int_bits(np.abs(b).max(), BIAS_BITS), BIAS_BITS - f_acc)
             Wi, Ii = m.in_fmt
             acc_I = ACC_BITS - f_acc
             if Ib > acc_I:
                 raise SystemExit("export: layer %s: bias integer bits %d exceed the accumulator's %d" % (m.name, Ib, acc_I))
+            q, o = m.modes
+
+            def f(W_, I_):
+                return hw.fmt(W_, I_, q=q, o=o)
+
             out[m.name] = dict(
-                weight=hw.quantize(w, WEIGHT_BITS, Iw), bias=hw.quantize(b, BIAS_BITS, Ib),
-                weight_format=hw.fmt(WEIGHT_BITS, Iw), bias_format=hw.fmt(BIAS_BITS, Ib),
-                input_format=hw.fmt(Wi, Ii), mul_format=hw.fmt(Wi + WEIGHT_BITS, Ii + Iw),
-                acc_format=hw.fmt(ACC_BITS, acc_I), output_format=hw.fmt(ACT_BITS, m.act_I()),
+                weight=hw.quantize(w, WEIGHT_BITS, Iw, q=q, o=o), bias=hw.quantize(b, BIAS_BITS, Ib, q=q, o=o),
+                weight_format=f(WEIGHT_BITS, Iw), bias_format=f(BIAS_BITS, Ib),
+                input_format=point if idx == 0 else f(Wi, Ii), mul_format=f(Wi + WEIGHT_BITS, Ii + Iw),
+                acc_format=f(ACC_BITS, acc_I), output_format=f(ACT_BITS, m.act_I()),
                 weight_float=w.astype(np.float32), bias_float=b.astype(np.float32))
     return out
 
@@ -421,28 +498,32 @@ def export_layers(net):
 
 
 def _int_mvau(x_raw, L, relu):
-    """x_raw int64 [..., C_in] in input_format -> raws in output_format (exact integer MVAU)."""
+    """x_raw int64 [..., C_in] in input_format -> raws in output_format (exact integer MVAU, spec
+    section 3), with the modes of the file's formats: acc = sum x*w (the exact product: mul_format
+    must hold it) + Q_Acc(bias), out = Q_Out(acc) by output_format's quantization and overflow
+    modes, then ReLU (a separate stage: max(out, 0) in the same format)."""
     fi, fw, fo = (hw.parse_fmt(L[k]) for k in ("input_format", "weight_format", "output_format"))
     fb, fa = hw.parse_fmt(L["bias_format"]), hw.parse_fmt(L["acc_format"])
     f_acc = fa["W"] - fa["I"]
     assert f_acc == (fi["W"] - fi["I"]) + (fw["W"] - fw["I"])
+    if L.get("mul_format"):
+        fm = hw.parse_fmt(L["mul_format"])
+        assert (fm["W"], fm["I"]) == (fi["W"] + fw["W"], fi["I"] + fw["I"]), "mul_format is not the exact product"
     sh_b = f_acc - (fb["W"] - fb["I"])
-    assert sh_b >= 0
+    assert sh_b >= 0  # Q_Acc(bias) is exact: a shift, then the accumulator's overflow mode
     # float64 BLAS on integer values below 2^53: exact
     acc = np.rint(x_raw.astype(np.float64) @ L["weight"].astype(np.float64).T).astype(np.int64)
-    acc = acc + (L["bias"].astype(np.int64) << sh_b)
     lo_a, hi_a = hw.raw_range(fa["W"])
-    assert acc.min() >= lo_a and acc.max() <= hi_a, "accumulator overflow"
-    sh = f_acc - (fo["W"] - fo["I"])
-    if sh > 0:  # RND_CONV: nearest, ties to even, on integers
-        q = acc >> sh
-        rem = acc - (q << sh)
-        half = 1 << (sh - 1)
-        q = q + ((rem > half) | ((rem == half) & ((q & 1) == 1))).astype(np.int64)
+    if fa["o"] == "AP_WRAP":
+        # every add is exact modulo 2^W_acc (spec section 3): one wrap of the sum is the same bits
+        acc = hw.overflow_raw(acc + hw.overflow_raw(L["bias"].astype(np.int64) << sh_b, fa["W"], True, "AP_WRAP"),
+                              fa["W"], True, "AP_WRAP")
     else:
-        q = acc << (-sh)
-    lo, hi = hw.raw_range(fo["W"])
-    q = np.clip(q, lo, hi)
+        acc = acc + (L["bias"].astype(np.int64) << sh_b)
+        # a saturating accumulator depends on the order of the adds: not modelled here
+        assert acc.min() >= lo_a and acc.max() <= hi_a, "accumulator overflow (%s)" % L["acc_format"]
+    sh = f_acc - (fo["W"] - fo["I"])
+    q = hw.requantize(acc, sh, fo["W"], True, fo["q"], fo["o"])
     return np.maximum(q, 0) if relu else q
 
 
@@ -465,7 +546,7 @@ def int_forward(W, model, cloud):
     layers = W["layers"]
     pf = hw.parse_fmt(W["point_format"])
     stages = hw.model_stages(model)
-    xyz = hw.quantize(cloud[:int(model["points"])], pf["W"], pf["I"])
+    xyz = hw.quantize(cloud[:int(model["points"])], pf["W"], pf["I"], q=pf["q"], o=pf["o"])
     feat = _int_mvau(xyz, layers["embed"], True)
     for st in stages:
         s = st["name"]
@@ -510,46 +591,9 @@ def evaluate(net, x, y, batch, quant):
     return (pred,) + metrics(pred, y, int(net.spec.get("classes", 40)))
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--data", required=True, help="train data: a ModelNet-style h5 dir or a list file")
-    ap.add_argument("--test", help="test data (default: the test split of --data)")
-    ap.add_argument("--model", default=os.path.join(REPO, "models", "pointmlp_lite.yaml"))
-    ap.add_argument("--out", required=True)
-    ap.add_argument("--epochs", type=int, default=20)
-    ap.add_argument("--qat-epochs", type=int, default=None, help="final epochs with BN folded and fake-quant "
-                    "(default: max(1, epochs // 3))")
-    ap.add_argument("--batch", type=int, default=16)
-    ap.add_argument("--lr", type=float, default=2e-3)
-    ap.add_argument("--qat-lr", type=float, default=None, help="default lr / 10")
-    ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--rotate", choices=("none", "up"), default="none", help="augmentation: random rotation about y")
-    ap.add_argument("--max-train", type=int, default=0, help="use at most this many training clouds (0: all)")
-    ap.add_argument("--max-per-class", type=int, default=0, help="keep at most this many training clouds of "
-                    "a class (the first ones; 0: all) -- e.g. the real subset's 626 airplanes")
-    ap.add_argument("--max-test", type=int, default=0, help="use at most this many test clouds (0: all)")
-    ap.add_argument("--verify", type=int, default=16, help="test clouds re-run through the integer model (0: off)")
-    args = ap.parse_args(argv)
-
-    torch.set_num_threads(args.threads)
-    torch.manual_seed(args.seed)
-    rng = np.random.default_rng(args.seed)
-    model = hw.load_model(args.model)
+def train_net(args, model, modes, xtr, ytr, xte, yte, rng):
+    """The float phase, the fold and the QAT phase (module docstring) -> (net, qat_epochs)."""
     P, classes = int(model["points"]), int(model.get("classes", 40))
-    xtr, ytr = load_h5(list_h5(args.data, "train"), P)
-    xte, yte = load_h5(list_h5(args.test or args.data, "test"), P)
-    if args.max_per_class:
-        keep = np.concatenate([np.flatnonzero(ytr == c)[:args.max_per_class] for c in range(int(ytr.max()) + 1)])
-        keep.sort()
-        xtr, ytr = xtr[keep], ytr[keep]
-    if args.max_train and len(xtr) > args.max_train:
-        sel = rng.permutation(len(xtr))[:args.max_train]
-        xtr, ytr = xtr[sel], ytr[sel]
-    if args.max_test and len(xte) > args.max_test:
-        xte, yte = xte[:args.max_test], yte[:args.max_test]
-    if ytr.max() >= classes or yte.max() >= classes:
-        raise SystemExit("train: labels beyond the model's %d classes" % classes)
     qat_epochs = max(1, args.epochs // 3) if args.qat_epochs is None else args.qat_epochs
     float_epochs = args.epochs - qat_epochs
     qat_lr = args.qat_lr if args.qat_lr is not None else args.lr / 10
@@ -557,7 +601,7 @@ def main(argv=None):
           "%d threads" % (len(xtr), len(xte), P, classes, float_epochs, qat_epochs, args.batch, args.lr, qat_lr,
                           args.threads), flush=True)
 
-    net = PointMLPLite(model)
+    net = PointMLPLite(model, modes)
     opt = torch.optim.AdamW(net.parameters(), lr=args.lr, weight_decay=1e-4)
     steps_per_epoch = int(math.ceil(len(xtr) / args.batch))
     t0 = time.time()
@@ -620,11 +664,149 @@ def main(argv=None):
     if qat_epochs == 0:
         net.fold_all()
         net.freeze_act()
-    layers = export_layers(net)
-    _, qoa, qma = evaluate(net, xte, yte, 32, quant=True)
-    src = ("models/train_pointmlp_lite.py --data %s --epochs %d --qat-epochs %d --batch %d --lr %g --seed %d: "
-           "%d train clouds; test %d clouds fake-quant OA %.4f mA %.4f"
-           % (args.data, args.epochs, qat_epochs, args.batch, args.lr, args.seed, len(xtr), len(xte), qoa, qma))
+    return net, qat_epochs
+
+
+def net_from_file(path, model, modes):
+    """The folded network of a weights file (--from): its float weights (weight_float/bias_float,
+    else the dequantised raws) and its formats' widths and integer bits, with the given modes --
+    the QAT state of a trained network, with nothing left to train. Checks that the file is laid
+    out as this script's exports are (the point format, each input format = the previous
+    layer's output format, the bias on the accumulator's grid)."""
+    W = hw.read_weights(path)
+    if W["point_format"] and W["point_format"] != hw.fmt(POINT_W, POINT_I):
+        raise SystemExit("--from %s: point_format %s, this script uses %s"
+                         % (path, W["point_format"], hw.fmt(POINT_W, POINT_I)))
+    net = PointMLPLite(model, modes)
+    net.fold_all()
+    notes = []
+    with torch.no_grad():
+        for m in net.ordered():
+            if m.name not in W["layers"]:
+                raise SystemExit("--from %s: no layer %s" % (path, m.name))
+            L = W["layers"][m.name]
+            fw, fb, fo = (hw.parse_fmt(L[k]) for k in ("weight_format", "bias_format", "output_format"))
+            if (fw["W"], fb["W"], fo["W"]) != (WEIGHT_BITS, BIAS_BITS, ACT_BITS):
+                raise SystemExit("--from %s: layer %s has %d/%d/%d-bit weight/bias/output formats, this script "
+                                 "makes %d/%d/%d" % (path, m.name, fw["W"], fb["W"], fo["W"], WEIGHT_BITS,
+                                                     BIAS_BITS, ACT_BITS))
+            if L.get("weight_float") is not None and L.get("bias_float") is not None:
+                w, b = L["weight_float"], L["bias_float"]
+            else:
+                w, b = hw.dequantize(L["weight"], fw["W"], fw["I"]), hw.dequantize(L["bias"], fb["W"], fb["I"])
+                notes.append(m.name)
+            if tuple(w.shape) != (m.c_out, m.c_in):
+                raise SystemExit("--from %s: layer %s weight %s, the model's is %s"
+                                 % (path, m.name, w.shape, (m.c_out, m.c_in)))
+            m.weight.copy_(torch.from_numpy(np.asarray(w, np.float32)))
+            m.bias.copy_(torch.from_numpy(np.asarray(b, np.float32)))
+            m.w_I, m.b_I, m.out_I = fw["I"], fb["I"], fo["I"]
+    net.set_formats()
+    for m in net.ordered():
+        fi = hw.parse_fmt(W["layers"][m.name]["input_format"])
+        if (fi["W"], fi["I"]) != tuple(m.in_fmt):
+            raise SystemExit("--from %s: layer %s input_format %s is not the previous layer's output format "
+                             "(ap_fixed<%d,%d>)" % (path, m.name, W["layers"][m.name]["input_format"], *m.in_fmt))
+    if notes:
+        print("from: %s has no weight_float/bias_float for %s: the dequantised raws instead"
+              % (path, ", ".join(notes)), flush=True)
+    net.eval()
+    return net, W
+
+
+def compare_to_source(W, layers):
+    """How a re-export differs from the file it was made from: raws changed, formats whose width or
+    integer bits changed (must be none), formats whose modes changed."""
+    raws = total = wi = modes = 0
+    for name, L in layers.items():
+        S = W["layers"][name]
+        for key in ("weight", "bias"):
+            raws += int(np.count_nonzero(np.asarray(L[key]) != np.asarray(S[key])))
+            total += int(np.asarray(L[key]).size)
+        for key in hw.FORMAT_ATTRS:
+            a, c = hw.parse_fmt(L[key]), hw.parse_fmt(S[key])
+            wi += int((a["W"], a["I"], a["signed"]) != (c["W"], c["I"], c["signed"]))
+            modes += int((a["q"], a["o"]) != (c["q"], c["o"]))
+    return raws, total, wi, modes
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--data", required=True, help="train data: a ModelNet-style h5 dir or a list file (with "
+                    "--from: only its test split is read, unless --test is given)")
+    ap.add_argument("--test", help="test data (default: the test split of --data)")
+    ap.add_argument("--model", default=os.path.join(REPO, "models", "pointmlp_lite.yaml"))
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--epochs", type=int, default=20)
+    ap.add_argument("--qat-epochs", type=int, default=None, help="final epochs with BN folded and fake-quant "
+                    "(default: max(1, epochs // 3))")
+    ap.add_argument("--batch", type=int, default=16)
+    ap.add_argument("--lr", type=float, default=2e-3)
+    ap.add_argument("--qat-lr", type=float, default=None, help="default lr / 10")
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--rotate", choices=("none", "up"), default="none", help="augmentation: random rotation about y")
+    ap.add_argument("--max-train", type=int, default=0, help="use at most this many training clouds (0: all)")
+    ap.add_argument("--max-per-class", type=int, default=0, help="keep at most this many training clouds of "
+                    "a class (the first ones; 0: all) -- e.g. the real subset's 626 airplanes")
+    ap.add_argument("--max-test", type=int, default=0, help="use at most this many test clouds (0: all)")
+    ap.add_argument("--verify", type=int, default=16, help="test clouds re-run through the integer model (0: off)")
+    ap.add_argument("--library-modes", action="store_true", help="every MVAU format (weight, bias, mul, acc, "
+                    "output, hence every input but the point format) AP_RND_ZERO/AP_WRAP, as the published "
+                    "library's kernels hard-code them, in the fake-quant forward and in the export "
+                    "(default: AP_RND_CONV/AP_SAT)")
+    ap.add_argument("--from", dest="from_file", metavar="W.h5", help="no training: re-export the float weights "
+                    "(weight_float/bias_float) of this weights file with its formats' widths and integer bits "
+                    "and this run's modes (e.g. with --library-modes), evaluate and --verify it; the training "
+                    "options are ignored")
+    args = ap.parse_args(argv)
+
+    modes = hw.LIBRARY_MODES if args.library_modes else hw.DEFAULT_MODES
+    torch.set_num_threads(args.threads)
+    torch.manual_seed(args.seed)
+    rng = np.random.default_rng(args.seed)
+    model = hw.load_model(args.model)
+    P, classes = int(model["points"]), int(model.get("classes", 40))
+    t0 = time.time()
+    xte, yte = load_h5(list_h5(args.test or args.data, "test"), P)
+    if args.max_test and len(xte) > args.max_test:
+        xte, yte = xte[:args.max_test], yte[:args.max_test]
+    if args.from_file:
+        if yte.max() >= classes:
+            raise SystemExit("train: labels beyond the model's %d classes" % classes)
+        net, W0 = net_from_file(args.from_file, model, modes)
+        _, foa, fma = evaluate(net, xte, yte, 32, quant=False)
+        print("from: %s, formats' modes %s/%s; test %d clouds: float OA %.4f mA %.4f"
+              % (args.from_file, modes[0], modes[1], len(xte), foa, fma), flush=True)
+        layers = export_layers(net)
+        raws, total, wi, nmodes = compare_to_source(W0, layers)
+        if wi:
+            raise SystemExit("--from: %d formats changed their width or integer bits (internal error)" % wi)
+        print("from: re-quantised raws: %d of %d differ from the file's (ties of the rounding mode); %d formats "
+              "changed modes, none their widths or integer bits" % (raws, total, nmodes), flush=True)
+        _, qoa, qma = evaluate(net, xte, yte, 32, quant=True)
+        src = ("models/train_pointmlp_lite.py --from %s%s: no training, the float weights re-quantised with formats "
+               "%s/%s; test %d clouds fake-quant OA %.4f mA %.4f"
+               % (args.from_file, " --library-modes" if args.library_modes else "", modes[0], modes[1], len(xte),
+                  qoa, qma))
+    else:
+        xtr, ytr = load_h5(list_h5(args.data, "train"), P)
+        if args.max_per_class:
+            keep = np.concatenate([np.flatnonzero(ytr == c)[:args.max_per_class] for c in range(int(ytr.max()) + 1)])
+            keep.sort()
+            xtr, ytr = xtr[keep], ytr[keep]
+        if args.max_train and len(xtr) > args.max_train:
+            sel = rng.permutation(len(xtr))[:args.max_train]
+            xtr, ytr = xtr[sel], ytr[sel]
+        if ytr.max() >= classes or yte.max() >= classes:
+            raise SystemExit("train: labels beyond the model's %d classes" % classes)
+        net, qat_epochs = train_net(args, model, modes, xtr, ytr, xte, yte, rng)
+        layers = export_layers(net)
+        _, qoa, qma = evaluate(net, xte, yte, 32, quant=True)
+        src = ("models/train_pointmlp_lite.py --data %s --epochs %d --qat-epochs %d --batch %d --lr %g --seed %d%s: "
+               "%d train clouds; test %d clouds fake-quant OA %.4f mA %.4f"
+               % (args.data, args.epochs, qat_epochs, args.batch, args.lr, args.seed,
+                  " --library-modes" if args.library_modes else "", len(xtr), len(xte), qoa, qma))
     hw.write_weights(args.out, model.get("name", "pointmlp-lite"), layers, source=src,
                      point_format=hw.fmt(POINT_W, POINT_I))
     print("train: wrote %s (%.1f MB) after %.1f min; final fake-quant test OA %.4f mA %.4f"
@@ -649,6 +831,8 @@ def main(argv=None):
               "identical %d/%d, labels %d/%d; integer-model OA %.4f"
               % (args.out, n, same_logits, n, same_label, n, float(np.mean(np.array(ip) == yte[:n]))), flush=True)
     return 0
+
+
 
 
 if __name__ == "__main__":

@@ -148,6 +148,58 @@ def test_quantize_and_pow2():
     assert hw.parse_fmt("ap_fixed<16,-1,RND_CONV,SAT>")["q"] == "AP_RND_CONV"
 
 
+def _ref_round(num, sh, q):
+    """Reference rounding of the exact value num / 2^sh (fractions), spec section 1."""
+    from fractions import Fraction
+    import math
+    v = Fraction(num, 1 << sh)
+    fl, frac = math.floor(v), v - math.floor(v)
+    half = Fraction(1, 2)
+    if q == "AP_TRN":
+        return fl
+    if q == "AP_TRN_ZERO":
+        return fl if v >= 0 or frac == 0 else fl + 1
+    if frac != half:
+        return fl + (1 if frac > half else 0)
+    return {"AP_RND": fl + 1, "AP_RND_ZERO": fl if v > 0 else fl + 1, "AP_RND_MIN_INF": fl,
+            "AP_RND_INF": fl + 1 if v > 0 else fl, "AP_RND_CONV": fl + (fl & 1)}[q]
+
+
+def test_quantize_modes():
+    # ap_fixed<8,1,AP_RND_ZERO,AP_WRAP> (the library's MVAU types): ties toward zero, low 8 bits
+    x = np.array([0.5, 1.5, 2.5, -0.5, -1.5, -2.5, 0.6, -0.6]) / 128
+    assert hw.quantize(x, 8, 1, q="AP_RND_ZERO", o="AP_WRAP").tolist() == [0, 1, 2, 0, -1, -2, 1, -1]
+    assert hw.quantize(x, 8, 1).tolist() == [0, 2, 2, 0, -2, -2, 1, -1]
+    assert hw.quantize([1.0, -1.0 - 1 / 128, 2.0, 200 / 128], 8, 1, q="AP_RND_ZERO", o="AP_WRAP").tolist() == \
+        [-128, 127, 0, 200 - 256]
+    assert hw.quantize([1.0, 2.0], 8, 1, q="AP_RND_ZERO", o="AP_SAT").tolist() == [127, 127]
+    assert hw.quantize([300 / 128, -300 / 128], 8, 1, o="AP_SAT_ZERO").tolist() == [0, 0]
+    # the integer requantize against the float path and a fractions reference, every mode
+    rng = np.random.default_rng(5)
+    raws = np.concatenate([rng.integers(-5000, 5000, 400), np.arange(-40, 41),
+                           np.array([2 ** 30 + 8, -(2 ** 30) - 8, 2 ** 31 - 1, -(2 ** 31)])]).astype(np.int64)
+    for sh in (1, 2, 3, 7):
+        for q in hw.QUANT_MODES:
+            ref = np.array([_ref_round(int(r), sh, q) for r in raws], dtype=np.int64)
+            for o in ("AP_WRAP", "AP_SAT"):
+                lo, hi = hw.raw_range(8)
+                want = ((ref - lo) % 256) + lo if o == "AP_WRAP" else np.clip(ref, lo, hi)
+                got = hw.requantize(raws, sh, 8, True, q, o)
+                assert np.array_equal(got, want), (sh, q, o)
+                got_f = hw.quantize(hw.dequantize(raws, 8 + sh, 1), 8, 1, q=q, o=o)
+                assert np.array_equal(got_f, want), (sh, q, o, "float path")
+    assert hw.requantize(np.array([3, -3, 130]), 0, 8, True, "AP_RND_ZERO", "AP_WRAP").tolist() == [3, -3, -126]
+    assert hw.requantize(np.array([3, -3]), -2, 8, True, "AP_RND_ZERO", "AP_WRAP").tolist() == [12, -12]
+    assert hw.fmt(8, 2, q="AP_RND_ZERO", o="AP_WRAP") == "ap_fixed<8,2,AP_RND_ZERO,AP_WRAP>"
+    for bad in (dict(q="AP_FOO"), dict(o="AP_WRAP_SM")):
+        try:
+            hw.requantize(np.array([1]), 1, 8, True, **{"q": "AP_RND", "o": "AP_SAT", **bad})
+        except ValueError:
+            pass
+        else:
+            raise AssertionError("mode %s accepted" % bad)
+
+
 def test_urs_indices():
     # spec section 5 by hand for N=6: s0=42, the LFSR's first states, r = s mod (N-i)
     s, states = 42, []
@@ -341,6 +393,138 @@ def test_trainer_export_matches_integer_model(tmp):
     assert W["layers"]["embed"]["input_format"] == W["point_format"]
     assert W["layers"]["s2.transfer"]["input_format"] == W["layers"]["s1.pos0.net2"]["output_format"]
     assert W["layers"]["fc1"]["input_format"] == W["layers"]["s2.pos0.net2"]["output_format"]
+
+
+def _tiny_trained(T, torch, modes, seed=0):
+    """A tiny network in its QAT state (BN folded, activation formats frozen), random clouds."""
+    torch.manual_seed(seed)
+    model = hw._tiny_yaml(TINY_YAML)
+    net = T.PointMLPLite(model, modes)
+    rng = np.random.default_rng(seed)
+    x = rng.normal(0, 0.5, size=(6, 64, 3)).astype(np.float32)
+    net.train()
+    net(torch.from_numpy(x), quant=False)
+    net.fold_all()
+    net.train()
+    net(torch.from_numpy(x), quant=False)
+    net.freeze_act()
+    net.eval()
+    return model, net, x
+
+
+def test_trainer_fake_quant_library_modes():
+    """ActQuant / fq with AP_RND_ZERO, AP_WRAP against hls4pc_weights.requantize on integers:
+    ties, wraps on both sides, ReLU after the wrap; gradient mask; default modes unchanged."""
+    try:
+        import torch
+    except ImportError:
+        return "skipped (no torch)"
+    import train_pointmlp_lite as T
+
+    acc = np.concatenate([np.arange(-1200, 1200, 1), [2 ** 22, -(2 ** 22), 2 ** 23 - 1]]).astype(np.int64)
+    sh, I = 3, 2  # acc in units 2^-(5+3); output ap_fixed<8,2>: 6 fraction bits
+    y = torch.tensor(np.ldexp(acc.astype(np.float64), -(6 + sh)), dtype=torch.float32, requires_grad=True)
+    for relu in (False, True):
+        for modes in (hw.LIBRARY_MODES, hw.DEFAULT_MODES):
+            out = T.ActQuant.apply(y, 8, I, relu, modes)
+            raw = np.rint(np.ldexp(out.detach().double().numpy(), 6)).astype(np.int64)
+            want = hw.requantize(acc, sh, 8, True, *modes)
+            if relu:
+                want = np.maximum(want, 0)
+            assert np.array_equal(raw, want), (relu, modes)
+            g, = torch.autograd.grad(out.sum(), y)
+            r = hw.requantize(acc, sh, 64, True, modes[0], "AP_SAT")  # rounded, before the overflow
+            inside = (r > (0 if relu else -128)) & (r < 127)
+            assert np.array_equal(g.numpy() != 0, inside), (relu, modes)
+    # wraps did happen (both signs), and RND_ZERO differs from RND_CONV on ties
+    lib = hw.requantize(acc, sh, 8, True, *hw.LIBRARY_MODES)
+    assert np.any((acc > 0) & (lib < 0)) and np.any((acc < 0) & (lib > 0))
+    assert np.any(lib != hw.requantize(acc, sh, 8, True, "AP_RND_CONV", "AP_WRAP"))
+    w = torch.tensor([1.5, -1.5, 2.5, -2.5, 0.4]) / 64
+    assert (T.fq(w, 8, 2, modes=hw.LIBRARY_MODES) * 64).tolist() == [1, -1, 2, -2, 0]
+    assert (T.fq(w, 8, 2) * 64).tolist() == [2, -2, 2, -2, 0]
+
+
+def test_trainer_library_modes_match_integer_model(tmp):
+    """--library-modes: the fake-quant forward and the integer model read back from the export
+    agree bit for bit, also where activations wrap (formats made one bit too narrow on purpose);
+    every MVAU format carries AP_RND_ZERO/AP_WRAP, embed's input is the point format."""
+    try:
+        import torch
+    except ImportError:
+        return "skipped (no torch)"
+    import train_pointmlp_lite as T
+
+    model, net, x = _tiny_trained(T, torch, hw.LIBRARY_MODES)
+    for m in net.ordered():
+        m.out_I = -1  # ap_fixed<8,-1>: max 0.248, below these activations' maxima (0.3-0.6): they wrap
+    net.set_formats()
+    with torch.no_grad():
+        lq = net(torch.from_numpy(x), quant=True).double().numpy()
+    path = os.path.join(tmp, "libmodes.h5")
+    hw.write_weights(path, "tiny-lite", T.export_layers(net), point_format=hw.fmt(8, 1))
+    W = hw.read_weights(path)
+    fo = hw.parse_fmt(W["layers"]["fc3"]["output_format"])
+    for i in range(len(x)):
+        _, logits = T.int_forward(W, model, x[i])
+        assert np.array_equal(logits, np.rint(np.ldexp(lq[i], fo["W"] - fo["I"])).astype(np.int64)), i
+    for name, L in W["layers"].items():
+        for key in hw.FORMAT_ATTRS:
+            f = hw.parse_fmt(L[key])
+            if name == "embed" and key == "input_format":
+                assert L[key] == W["point_format"] == "ap_fixed<8,1,AP_RND_CONV,AP_SAT>"
+            else:
+                assert (f["q"], f["o"]) == hw.LIBRARY_MODES, (name, key, L[key])
+    # the same network with saturation gives other logits (wraps happened)
+    for m in net.ordered():
+        m.modes = hw.DEFAULT_MODES
+    with torch.no_grad():
+        ls = net(torch.from_numpy(x), quant=True).double().numpy()
+    assert not np.array_equal(ls, lq)
+
+
+def test_trainer_from_file_reexports(tmp):
+    """--from W.h5: with the default modes the re-export is the same file content (raws and
+    formats); with --library-modes only the modes change (and raws only at rounding ties); the
+    run verifies the export against the integer model."""
+    try:
+        import torch
+        import h5py
+    except ImportError:
+        return "skipped (no torch)"
+    import train_pointmlp_lite as T
+
+    model, net, x = _tiny_trained(T, torch, hw.DEFAULT_MODES, seed=1)
+    d = os.path.join(tmp, "fromdata")
+    os.makedirs(d, exist_ok=True)
+    with h5py.File(os.path.join(d, "ply_data_test0.h5"), "w") as h:
+        h["data"] = x
+        h["label"] = np.arange(len(x)).reshape(-1, 1) % 5
+    ymodel = os.path.join(tmp, "tiny_from.yaml")
+    with open(ymodel, "w") as f:
+        f.write(TINY_YAML)
+    src = os.path.join(tmp, "src.h5")
+    hw.write_weights(src, "tiny-lite", T.export_layers(net), point_format=hw.fmt(8, 1))
+    S = hw.read_weights(src)
+    for lib in (False, True):
+        out = os.path.join(tmp, "from_%d.h5" % lib)
+        argv = ["--from", src, "--data", d, "--model", ymodel, "--out", out, "--verify", "6", "--threads", "1"]
+        assert T.main(argv + (["--library-modes"] if lib else [])) == 0
+        O = hw.read_weights(out)
+        assert sorted(O["layers"]) == sorted(S["layers"])
+        for name, L in O["layers"].items():
+            for key in ("weight", "bias"):
+                if not lib:
+                    assert np.array_equal(L[key], S["layers"][name][key]), (name, key)
+                else:
+                    assert np.abs(L[key] - S["layers"][name][key]).max() <= 1, (name, key)
+            for key in hw.FORMAT_ATTRS:
+                a, b = hw.parse_fmt(L[key]), hw.parse_fmt(S["layers"][name][key])
+                assert (a["W"], a["I"]) == (b["W"], b["I"]), (name, key)
+                if not lib or (name == "embed" and key == "input_format"):
+                    assert L[key] == S["layers"][name][key], (name, key)
+                else:
+                    assert (a["q"], a["o"]) == hw.LIBRARY_MODES, (name, key)
 
 
 def main():
