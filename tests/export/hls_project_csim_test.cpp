@@ -26,6 +26,9 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kBundledWeights = std::string(HLS4PC_SOURCE_DIR) + "/data/modelnet40_real_pointmlp_lite_w8a8.h5";
+// Trained with --library-modes (docs/training.md): runs on the unmodified kernels.
+const std::string kLibraryModesWeights =
+    std::string(HLS4PC_SOURCE_DIR) + "/data/modelnet40_real_pointmlp_lite_w8a8_libmodes.h5";
 
 // The vendored library and ap_types, verified against SHA256SUMS; "" when absent.
 std::string verified_vendor(const fs::path& scratch) {
@@ -118,9 +121,16 @@ TEST_CASE("export-hls --project: the library's kernels in C simulation match run
 }
 
 TEST_CASE("export-hls --project: the library's kernels in C simulation match run --dump-dir, library-strict "
-          "(seeded RND_ZERO/WRAP weights, no requant)",
+          "(weights trained with the library's RND_ZERO/WRAP, no requant), another folding",
           "[export][csim]") {
-    prove("strict", "--weight-seed 3 --library-strict", testsupport::scratch_dir("hls-project-strict"), 1);
+    const fs::path scratch = testsupport::scratch_dir("hls-project-strict");
+    const std::string hw = (scratch / "strict.yaml").string();
+    std::ofstream(hw) << "base: " << HLS4PC_SOURCE_DIR << "/hw_config/zc706_pointmlp_lite.yaml\n"
+                      << "name: csim-strict\nlibrary: strict\nknn: {pes: 8}\nlayers:\n"
+                      << "  s1.pre0.net1: {pe: 8, simd: 4}\n  s2.transfer: {pe: 4, simd: 16}\n"
+                      << "  s4.pos0.net2: {pe: 4, simd: 4}\n  fc2: {pe: 4, simd: 2}\n";
+    prove("strict", "--hw " + shell_word(hw) + " --library-strict --weights " + shell_word(kLibraryModesWeights),
+          scratch, 1);
 }
 
 TEST_CASE("export-hls --project: the library's kernels in C simulation match run --dump-dir, another folding "
