@@ -55,6 +55,32 @@ inline void pixel_defines(hls::Defines& d, const graph::StageNode& s, int channe
     d.add("PIXELS", s.pixels_in);
 }
 
+// `stage KIND` of a one-in, one-out kind converting SIMD lanes of Input into Output a word
+// (relu, requant): the pixel stream's shape, the two formats, the frames one by one through
+// `kernel(cfg, frame, counters*)`.
+template <class Config, class Counters, class Kernel>
+StageOutputs run_lanewise(StageParams& p, const StagePaths& paths, Kernel kernel) {
+    const PixelStream shape = PixelStream::read(p);
+    Config cfg;
+    cfg.channels = shape.channels;
+    cfg.simd = shape.simd;
+    cfg.input = p.format("Input", kRndZero, kWrap);
+    cfg.output = p.format("Output", kRndZero, kWrap);
+    p.reject_unknown_keys();
+    shape.check(p);
+    cfg.validate();
+    StageOutputs r;
+    const Frame in = read_frames(paths.in, cfg.simd, cfg.input, shape.words_per_frame(), PixelStream::kFrame, &r.frames);
+    const Frame out = frame_by_frame(in, in.size() / r.frames, [&](const Frame& f) {
+        Counters c;
+        Frame o = kernel(cfg, f, &c);
+        accumulate(r.overflows, c.overflows());
+        return o;
+    });
+    r.out = kernels::pack(out, cfg.simd, cfg.output);
+    return r;
+}
+
 // A kind's descriptor from its documentation and its pieces: the kernel binding `Kernel`
 // (a functional::StageKernel constructed from the stage), its latency and resource models
 // (kept for the program's life, as the descriptor is), its export block, its calibrate

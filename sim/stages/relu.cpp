@@ -39,25 +39,8 @@ graph::StageNode relu_calibration(io::ConfigNode& p) {
 }
 
 StageOutputs run_relu(StageParams& p, const StagePaths& paths) {
-    const PixelStream shape = PixelStream::read(p);
-    kernels::ReluConfig cfg;
-    cfg.channels = shape.channels;
-    cfg.simd = shape.simd;
-    cfg.input = p.format("Input", kRndZero, kWrap);
-    cfg.output = p.format("Output", kRndZero, kWrap);
-    p.reject_unknown_keys();
-    shape.check(p);
-    cfg.validate();
-    StageOutputs r;
-    const Frame in = read_frames(paths.in, cfg.simd, cfg.input, shape.words_per_frame(), PixelStream::kFrame, &r.frames);
-    const Frame out = frame_by_frame(in, in.size() / r.frames, [&](const Frame& f) {
-        kernels::ReluCounters c;
-        Frame o = kernels::relu(cfg, f, &c);
-        accumulate(r.overflows, c.overflows());
-        return o;
-    });
-    r.out = kernels::pack(out, cfg.simd, cfg.output);
-    return r;
+    return run_lanewise<kernels::ReluConfig, kernels::ReluCounters>(
+        p, paths, [](const kernels::ReluConfig& c, const Frame& f, kernels::ReluCounters* n) { return kernels::relu(c, f, n); });
 }
 
 const std::vector<StageCommandVariant> kCommand = {

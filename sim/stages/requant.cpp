@@ -45,25 +45,8 @@ graph::StageNode requant_calibration(io::ConfigNode& p) {
 }
 
 StageOutputs run_requant(StageParams& p, const StagePaths& paths) {
-    const PixelStream shape = PixelStream::read(p);
-    kernels::RequantConfig cfg;
-    cfg.channels = shape.channels;
-    cfg.simd = shape.simd;
-    cfg.input = p.format("Input", kRndZero, kWrap);
-    cfg.output = p.format("Output", kRndZero, kWrap);
-    p.reject_unknown_keys();
-    shape.check(p);
-    cfg.validate();
-    StageOutputs r;
-    const Frame in = read_frames(paths.in, cfg.simd, cfg.input, shape.words_per_frame(), PixelStream::kFrame, &r.frames);
-    const Frame out = frame_by_frame(in, in.size() / r.frames, [&](const Frame& f) {
-        kernels::RequantCounters c;
-        Frame o = kernels::requant(cfg, f, &c);
-        accumulate(r.overflows, c.overflows());
-        return o;
-    });
-    r.out = kernels::pack(out, cfg.simd, cfg.output);
-    return r;
+    return run_lanewise<kernels::RequantConfig, kernels::RequantCounters>(
+        p, paths, [](const kernels::RequantConfig& c, const Frame& f, kernels::RequantCounters* n) { return kernels::requant(c, f, n); });
 }
 
 const std::vector<StageCommandVariant> kCommand = {
