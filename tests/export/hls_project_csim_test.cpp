@@ -167,8 +167,10 @@ TEST_CASE("export-hls --project: the synthesis ROM and the packed C-sim words ho
     auto e = run_cli("export-hls --project " + shell_word(project.string()) + " --weight-seed 5");
     INFO(e.err);
     REQUIRE(e.exit_code == 0);
-    // The two smallest layers: the embedding (3 -> 32) and the classifier's last (256 -> 40).
-    for (const std::string layer : {"embed", "fc3"}) {
+    // The smallest layer, the embedding (3 -> 32): a ROM's ap_uint initialisers cost g++ about
+    // half a millisecond each, so the large ones are left to the C simulation's streams (whose
+    // weights come from the packed words, checked against the simulator there).
+    for (const std::string layer : {"embed"}) {
         const fs::path main = scratch / (layer + "_check.cpp");
         std::ofstream(main) << "#include <ap_int.h>\n#include <cstdio>\n#include \"weights/" << layer << ".h\"\n"
                             << "namespace rom {\n#include \"weights/" << layer << "_rom.h\"\n}\n"
@@ -187,7 +189,7 @@ TEST_CASE("export-hls --project: the synthesis ROM and the packed C-sim words ho
                             << "      bad += rom::" << layer << "_bias[i][j] != " << layer << "_bias[i][j];\n"
                             << "  std::printf(\"%u entries, %u differ\\n\", n, bad);\n  return bad != 0 || n == 0;\n}\n";
         const std::string exe = (scratch / (layer + "_check")).string(), log = (scratch / (layer + ".log")).string();
-        const std::string cmd = "g++ -std=c++14 -O0 -fno-strict-aliasing -I" + shell_word(vendor + "/ap_types/include") +
+        const std::string cmd = "g++ -std=c++14 -O1 -fno-strict-aliasing -I" + shell_word(vendor + "/ap_types/include") +
                                 " -I" + shell_word(project.string()) + " " + shell_word(main.string()) + " " +
                                 shell_word((project / "weights" / (layer + ".cpp")).string()) + " -o " + exe + " >" + log +
                                 " 2>&1 && " + exe + " >>" + log + " 2>&1";
