@@ -376,15 +376,7 @@ def test_trainer_export_matches_integer_model(tmp):
     net(torch.from_numpy(x), quant=False)
     net.freeze_act()
     net.eval()
-    with torch.no_grad():
-        lq = net(torch.from_numpy(x), quant=True).double().numpy()
-    path = os.path.join(tmp, "trained.h5")
-    hw.write_weights(path, "tiny-lite", T.export_layers(net), point_format=hw.fmt(8, 1))
-    W = hw.read_weights(path)
-    fo = hw.parse_fmt(W["layers"]["fc3"]["output_format"])
-    for i in range(len(x)):
-        _, logits = T.int_forward(W, model, x[i])
-        assert np.array_equal(logits, np.rint(np.ldexp(lq[i], fo["W"] - fo["I"])).astype(np.int64)), i
+    W, _ = _exported_matches_int_model(T, torch, net, model, x, os.path.join(tmp, "trained.h5"))
     for name, L in W["layers"].items():
         fi, fw, fm = (hw.parse_fmt(L[k]) for k in ("input_format", "weight_format", "mul_format"))
         assert (fm["W"], fm["I"]) == (fi["W"] + fw["W"], fi["I"] + fw["I"]), name
@@ -393,6 +385,21 @@ def test_trainer_export_matches_integer_model(tmp):
     assert W["layers"]["embed"]["input_format"] == W["point_format"]
     assert W["layers"]["s2.transfer"]["input_format"] == W["layers"]["s1.pos0.net2"]["output_format"]
     assert W["layers"]["fc1"]["input_format"] == W["layers"]["s2.pos0.net2"]["output_format"]
+
+
+def _exported_matches_int_model(T, torch, net, model, x, path):
+    """Exports `net` to `path` and asserts the integer model read back from the file gives
+    the fake-quant forward's logits on every cloud of `x`; returns the file's contents and
+    those logits."""
+    with torch.no_grad():
+        lq = net(torch.from_numpy(x), quant=True).double().numpy()
+    hw.write_weights(path, "tiny-lite", T.export_layers(net), point_format=hw.fmt(8, 1))
+    W = hw.read_weights(path)
+    fo = hw.parse_fmt(W["layers"]["fc3"]["output_format"])
+    for i in range(len(x)):
+        _, logits = T.int_forward(W, model, x[i])
+        assert np.array_equal(logits, np.rint(np.ldexp(lq[i], fo["W"] - fo["I"])).astype(np.int64)), i
+    return W, lq
 
 
 def _tiny_trained(T, torch, modes, seed=0):
@@ -459,15 +466,7 @@ def test_trainer_library_modes_match_integer_model(tmp):
     for m in net.ordered():
         m.out_I = -1  # ap_fixed<8,-1>: max 0.248, below these activations' maxima (0.3-0.6): they wrap
     net.set_formats()
-    with torch.no_grad():
-        lq = net(torch.from_numpy(x), quant=True).double().numpy()
-    path = os.path.join(tmp, "libmodes.h5")
-    hw.write_weights(path, "tiny-lite", T.export_layers(net), point_format=hw.fmt(8, 1))
-    W = hw.read_weights(path)
-    fo = hw.parse_fmt(W["layers"]["fc3"]["output_format"])
-    for i in range(len(x)):
-        _, logits = T.int_forward(W, model, x[i])
-        assert np.array_equal(logits, np.rint(np.ldexp(lq[i], fo["W"] - fo["I"])).astype(np.int64)), i
+    W, lq = _exported_matches_int_model(T, torch, net, model, x, os.path.join(tmp, "libmodes.h5"))
     for name, L in W["layers"].items():
         for key in hw.FORMAT_ATTRS:
             f = hw.parse_fmt(L[key])
