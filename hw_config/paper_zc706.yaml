@@ -13,6 +13,6 @@ formats:
 knn: {pes: 4}                                        # paper: X = 4 distance PEs
 expect_model: {points: 512, neighbours: 16, groups: [256, 128, 64, 32]}
 # The paper's results (spec section 9), printed beside the simulator's figures — compared
-# against, never tuned into the models. `bram` as the paper counts it (73% of the ZC706's
-# 545 BRAM36: 401 is in BRAM36 units).
-published: {lut: 92000, ff: 34000, bram: 401, dsp: 0, samples_per_second: 990, gops: 648}
+# against, never tuned into the models. BRAM as the paper counts it: 73% of the ZC706's 545
+# RAMB36, so 401 is in BRAM36 units.
+published: {lut: 92000, ff: 34000, bram36: 401, dsp: 0, samples_per_second: 990, gops: 648}

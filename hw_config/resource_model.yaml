@@ -21,6 +21,8 @@ memory:
   lutram_depth: 64            # words a LUT column holds: RAM64X1 (UG474); FINN's ceil(depth/64)
   lutram_luts_per_bit: 1.0    # LUTs a bit of width per 64 words (FINN); simple dual-port RAM64M packs 3 bits in 4 LUTs (1.33)
   auto_lutram_max_depth: 128  # ram_style auto: LUTRAM at or below this depth, else BRAM (FINN: embedded weights of <= 128 words go to LUTs)
+  mux_lut_per_input: 0.25     # register arrays (ARRAY_PARTITION complete, variable index): UG474 (7-series CLB): a slice's 4 LUT6 with MUXF7/MUXF8 form a 16:1 mux, 0.25 LUT an input a bit (the tree above 16:1 adds ~7%, not counted)
+  decode_bits_per_lut: 5      # register arrays: a LUT6 compares 5 index bits with the write enable (UG474 LUT6: 6 inputs)
 
 # A multiplier of a x b bits in LUTs, s = a + b:
 #   k_ceil * s * ceil(s / ceil_bits) + k_sum * s + k_prod * a * b + k_const
@@ -45,6 +47,7 @@ mvau:
   weight_ff_per_bit: 1.0     # ours: the weight word leaving the memory, PE*SIMD lanes
   product_ff_stages: 1.0     # ours: registered products (LUT multipliers), product width
   dsp_product_ff_stages: 0   # ours: with DSPs the product registers are the DSP's own (MREG/PREG)
+  tree_levels_per_stage: 2   # ours, from hw_config/operator_latency.yaml: a 32-bit add is 2.90 ns, so ~3 fit the 8.75 ns budget at 100 MHz and the first stage also holds the LUT multiplier (3.5 ns): a register every 2 tree levels
   acc_ff_per_bit: 1.0        # ours: one accumulator a PE
   output_ff_per_bit: 1.0     # ours: the output word, a PE
 
@@ -93,28 +96,44 @@ label_select:
   mux_lut_per_bit: 1.0       # ours: a top entry's insert mux (score + label bits)
   ff_per_bit: 1.0            # ours: the top list and the input word
 
-grouper:                     # no FINN counterpart; the least certain model with the FFs
-  base_lut: 600              # ours: the loops' control (read, sample, distance, select, emit) and the LFSR
+grouper:                     # the library's grouper_urs / grouper_fps as written (docs/resources.md "Grouper"); no FINN counterpart
+  base_lut: 600              # ours: the loops' control (read, sample, distance, select, emit), the LFSR and its urem
   base_ff: 700               # ours
-  ram_style: block           # its point/feature/distance/index buffers in BRAM (bram18_for)
-  bank_ports: 2              # a true dual-port RAMB18 serves 2 of the X PEs' reads a cycle (UG473)
-  index_bits: 16             # point indices (N <= 65536)
-  pe_multiplier: lut         # the distance squarers in LUTs (the paper: 0 DSPs) or dsp
-  sub_lut_per_bit: 1.0       # ours: 3 subtractors a PE, distance width
-  adder_lut_per_bit: 1.0     # ours: 2 adders a PE (x^2 + y^2 + z^2)
-  pe_ff_stages: 7            # ours: 3 differences, 3 squares, 1 sum registered a PE
+  ram_style: auto            # its arrays bound as HLS does by default (storage impl auto: Vivado chooses), by the memory rule above
+  index_bits: 16             # the library's ap_uint<16> indices (urs.hpp idx_array, idxs, sampled_idx)
+  embedding_bits: 32         # the library's Embedding<D> holds ap_fixed<32,16> (hls4pc.hpp): the stored feature width
+  sub_lut_per_bit: 1.0       # ours: 3 subtractors a PE, one LUT a bit on the carry chain (UG474), at the narrowed operand width
+  adder_lut_per_bit: 1.0     # ours: 2 adders a PE (x^2 + y^2 + z^2), at the narrowed sum width
+  pe_ff_per_bit: 1.0         # ours: each PE operator's output (3 differences, 3 squares, the sum) registered once
   select_lut_per_bit: 2.0    # ours: compare + mux a candidate (distance + index bits)
   select_ff_per_bit: 1.0     # ours: the X candidates and the running minimum
-  output_ff_per_bit: 1.0     # ours: the output vector, the center's features and xyz
+  output_ff_per_bit: 1.0     # ours: the output Embedding<2D>, the center's Embedding<D> and point
 
 fifo:
-  srl_max_depth: 256         # FINN: SRL FIFOs up to depth 256, BRAM above
+  auto_srl_max_depth: 2      # Vitis HLS config_storage fifo -impl autosrl (UG1399 2020.2-2025.2): -auto_srl_max_depth default 2: a FIFO of <= 2 words is a shift register
+  auto_srl_max_bits: 1024    # UG1399 same page: -auto_srl_max_bits default 1024 (depth x width); larger FIFOs are memories (LUTRAM or BRAM by the memory rule)
   srl_depth: 32              # SRLC32E: 32 words a LUT a bit (UG474)
   ctrl_lut_per_addr_bit: 2   # FINN: address_luts = 2 * ceil(log2 depth)
   ctrl_ff_per_addr_bit: 2    # ours: count / pointers
   output_ff_per_bit: 1.0     # ours: the output register (FINN's Q_srl registers its output)
   base_lut: 4                # ours: full/empty
   base_ff: 4                 # ours
+
+# The uncertainty band: per resource the lowest and highest measured / model ratio the
+# evidence shows (docs/resources.md, "Uncertainty"); every total is printed with it and
+# `fits` is judged at both ends. Widen or narrow it from your own reports (calibrate prints
+# the per-kind ratios).
+band:
+  lut_low: 0.8       # LUT multiplier cost within ~10% of public Vivado 8x8 results (issue 17's comparison); the other LUT terms are ours: +-20% overall
+  lut_high: 1.2
+  ff_low: 0.8        # before pipeline registers were counted the model gave 0.4-0.8x the measured FFs (issue 17); with them, taken as 0.8x-2x
+  ff_high: 2.0
+  bram18_low: 0.9    # structural (RAMB18 tiling, UG473); Vivado may map a small memory to LUTRAM (-10%) or cascade with waste (+10%)
+  bram18_high: 1.1
+  lutram_low: 0.7    # SRL/LUTRAM packing (RAM64M packs 3 bits in 4 LUTs, UG474) and Vivado's memory choice: +-30%
+  lutram_high: 1.3
+  dsp_low: 1.0       # structural: DSP48E1 tiles of 25 x 18 (UG479); exact where res_type says dsp
+  dsp_high: 1.0
 
 # The shell: a simple-mode AXI DMA, an AXI interconnect/SmartConnect, the accelerator's
 # AXI-Lite control, reset glue. Ours, an order of magnitude (Xilinx PG021 tabulates the AXI

@@ -41,7 +41,7 @@ std::string num(double v, int decimals = 0) {
     return b;
 }
 
-std::string k(double v) { return v >= 10000 ? num(v / 1000, 1) + "k" : num(v); }
+std::string k(double v) { return resources::count_text(v); }
 
 // The resources of one layer's stages in an evaluated folding: its MVAU, ReLU, max-pool and
 // the width converters in front of them.
@@ -105,7 +105,7 @@ int run_fold(const FoldCliOptions& o) {
                       c.pe, c.simd, l.relu ? std::to_string(lanes).c_str() : "-", c.res_type.c_str(),
                       c.ram_style.c_str(), (unsigned long long)problem.mvau_cycles(l, c),
                       l.relu ? std::to_string(problem.relu_cycles(l, c)).c_str() : "-", k(res.lut).c_str(),
-                      k(res.ff).c_str(), num(res.bram18).c_str(), num(res.dsp).c_str());
+                      k(res.ff).c_str(), resources::count_text(res.bram18, true).c_str(), k(res.dsp).c_str());
         out << line;
     }
     {
@@ -115,7 +115,7 @@ int run_fold(const FoldCliOptions& o) {
         char line[256];
         std::snprintf(line, sizeof line, "%-16s %4d %5s %5s  %-4s %-11s %10llu %10s %9s %8s %7s %5s\n", "knn.pes",
                       r.folding.knn_pes, "", "", "", "", (unsigned long long)problem.grouper_cycles(r.folding.knn_pes),
-                      "", k(g.lut).c_str(), k(g.ff).c_str(), num(g.bram18).c_str(), num(g.dsp).c_str());
+                      "", k(g.lut).c_str(), k(g.ff).c_str(), resources::count_text(g.bram18, true).c_str(), k(g.dsp).c_str());
         out << line;
     }
     const auto& t = e.resources.total;
@@ -137,9 +137,10 @@ int run_fold(const FoldCliOptions& o) {
                       dev > 0 ? num(100 * used / dev, 1).c_str() : "-", used > bud + 1e-9 ? "  OVER BUDGET" : "");
         out << line;
     }
-    out << "  (stages " << k(e.resources.stages_total.lut) << " LUT / " << num(e.resources.stages_total.bram18)
-        << " BRAM18, FIFOs " << k(e.resources.fifos_total.lut) << " LUT / " << num(e.resources.fifos_total.bram18)
-        << " BRAM18 at the estimate's one-frame depths, shell " << k(e.resources.shell.lut) << " LUT)\n";
+    out << "  (stages " << k(e.resources.stages_total.lut) << " LUT / "
+        << resources::count_text(e.resources.stages_total.bram18, true) << " BRAM18, FIFOs "
+        << k(e.resources.fifos_total.lut) << " LUT / " << resources::count_text(e.resources.fifos_total.bram18, true)
+        << " BRAM18 at the estimate's FIFO depths (the hw config's, else one frame's occupancy), shell " << k(e.resources.shell.lut) << " LUT)\n";
     out << "  " << r.evaluations << " foldings evaluated\n";
 
     if (!o.out.empty()) {
@@ -164,18 +165,18 @@ int run_fold(const FoldCliOptions& o) {
         j["binding"] = r.binding;
         j["binding_detail"] = r.binding_detail;
         j["max_util"] = o.max_util;
-        j["device"] = report::quantities_json(device.capacity());
+        j["device"] = report::counts_json(device.capacity());
         j["device"]["name"] = device.name;
         j["device"]["part"] = device.part;
-        j["budget"] = report::quantities_json(b);
-        j["resources"] = {{"total", report::quantities_json(t)},
-                          {"utilisation", report::quantities_json(e.resources.utilisation)},
+        j["budget"] = report::counts_json(b);
+        j["resources"] = {{"total", report::counts_json(t)},
+                          {"utilisation", report::fractions_json(e.resources.utilisation)},
                           {"fits_budget", e.fits}, {"cost", e.cost}};
         j["knn_pes"] = r.folding.knn_pes;
         j["layers"] = nlohmann::json::array();
         for (const auto& l : problem.layers()) {
             const auto& c = r.folding.layers.at(l.name);
-            auto lj = report::quantities_json(layer_total(l, e));
+            auto lj = report::counts_json(layer_total(l, e));
             lj["name"] = l.name;
             lj["pe"] = c.pe;
             lj["simd"] = c.simd;

@@ -3,14 +3,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "resources/resources.hpp"
+
 namespace hls4pc::dse {
 
-std::string amount_text(double v) {
-    char b[32];
-    if (std::fabs(v) >= 10000) std::snprintf(b, sizeof b, "%.1fk", v / 1000);
-    else std::snprintf(b, sizeof b, "%.0f", v);
-    return b;
-}
+std::string amount_text(double v) { return resources::count_text(v); }
 
 std::string rate_text(double v) {
     char b[32];
@@ -27,7 +24,7 @@ std::string names_text(const std::vector<std::string>& names, std::size_t at_mos
 
 std::string eval_text(const FoldEval& e) {
     const auto& t = e.resources.total;
-    return std::to_string(e.cycles_per_frame) + " cycles, " + amount_text(t.lut) + " LUT, " + amount_text(t.bram18) +
+    return std::to_string(e.cycles_per_frame) + " cycles, " + amount_text(t.lut) + " LUT, " + resources::count_text(t.bram18, true) +
            " BRAM18, " + amount_text(t.ff) + " FF, " + amount_text(t.lutram) + " LUTRAM, " + amount_text(t.dsp) +
            " DSP" + (e.fits ? " (fits)" : " (over: " + names_text(e.over) + ")");
 }

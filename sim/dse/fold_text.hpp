@@ -8,7 +8,7 @@
 
 namespace hls4pc::dse {
 
-std::string amount_text(double v);  // "812", "158.7k" (thousands from 10,000)
+std::string amount_text(double v);  // a whole count, "158,712" (resources::count_text)
 std::string rate_text(double v);    // one decimal: "90.5"
 // "a, b, c and 2 more" (at most `at_most` names).
 std::string names_text(const std::vector<std::string>& names, std::size_t at_most = 1000);

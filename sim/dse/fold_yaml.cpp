@@ -18,8 +18,9 @@ std::string folded_config_yaml(const FoldProblem& p, const FoldResult& r, const 
       << " samples/s, " << e.cycles_per_frame << " cycles a frame (bottleneck " << e.bottleneck << ").\n";
     if (!r.target_met && !r.binding.empty()) y << "# Binding: " << r.binding << " — " << r.binding_detail << "\n";
     const auto& t = e.resources.total;
-    y << "# Estimated: " << amount_text(t.lut) << " LUT, " << amount_text(t.ff) << " FF, " << t.bram18 << " BRAM18, "
-      << amount_text(t.lutram) << " LUTRAM, " << t.dsp << " DSP (resource model " << p.resource_model().name
+    y << "# Estimated: " << amount_text(t.lut) << " LUT, " << amount_text(t.ff) << " FF, "
+      << resources::count_text(t.bram18, true) << " BRAM18, " << amount_text(t.lutram) << " LUTRAM, "
+      << amount_text(t.dsp) << " DSP (resource model " << p.resource_model().name
       << ").\n";
     y << "base: \"" << base_path << "\"\n";
     if (!model_path.empty()) y << "model: \"" << model_path << "\"\n";

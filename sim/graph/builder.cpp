@@ -301,6 +301,7 @@ std::pair<Stream, Stream> Builder::grouper(const Stream& xyz, const Stream& feat
     }
     const Stream f = to_lanes(features, width, name);
     const int id = add_stage(node(name, st.name, c, 2, 2, xyz.pixels, (std::uint64_t)c.G));
+    g_.stages[id].res_type = h_.knn_res_type;
     consume(xyz, id, 0);
     consume(f, id, 1);
     return {Stream{id, 0, 3, xyz.format, 3, (std::uint64_t)c.G},

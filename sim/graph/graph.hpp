@@ -53,7 +53,7 @@ struct StageNode {
     std::vector<int> outputs;      // channel ids by port, kNoChannel = discarded
     LatencyParams latency;
     double macs_per_frame = 0;
-    std::string res_type = "lut";    // mvau: multipliers in LUTs or DSPs (hw config layers.<layer>.res_type)
+    std::string res_type = "lut";    // multipliers in LUTs or DSPs: mvau layers.<layer>.res_type, grouper knn.res_type
     std::string ram_style = "auto";  // mvau: weight memory in BRAM, LUTRAM or chosen by size
     std::string kind() const { return kind_name(config); }
 };

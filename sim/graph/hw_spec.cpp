@@ -128,6 +128,7 @@ void read_into(const std::string& path, HwSpec& h, int depth) {
     }
     if (auto k = root.optional_child("knn")) {
         h.knn_pes = (int)k->integer("pes", h.knn_pes, 1, 4096);
+        h.knn_res_type = k->choice("res_type", h.knn_res_type, {"lut", "dsp"});
         h.distance = k->format("distance", h.distance);
         h.distance_inf = k->number("inf", h.distance_inf, 0.0, 1e300);
         k->reject_unknown_keys();
@@ -202,8 +203,11 @@ void read_into(const std::string& path, HwSpec& h, int depth) {
     }
     if (auto pub = root.optional_child("published")) {
         for (const auto& k : pub->keys()) {
-            if (k != "lut" && k != "ff" && k != "bram" && k != "dsp" && k != "samples_per_second" && k != "gops")
-                pub->fail(k, k, "one of lut, ff, bram, dsp, samples_per_second, gops");
+            if (k == "bram")
+                pub->fail(k, k, "bram18 or bram36: say which block RAM unit the figure counts (RAMB18 or RAMB36)");
+            if (k != "lut" && k != "ff" && k != "bram18" && k != "bram36" && k != "dsp" && k != "samples_per_second" &&
+                k != "gops")
+                pub->fail(k, k, "one of lut, ff, bram18, bram36, dsp, samples_per_second, gops");
             h.published[k] = pub->number(k, 0, 0, 1e12);
         }
     }

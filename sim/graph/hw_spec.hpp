@@ -80,6 +80,7 @@ struct HwSpec {
     int label_bits = 8;
 
     int knn_pes = 4;
+    std::string knn_res_type = "lut";  // the distance PEs' squarers in "lut" or "dsp" (knn.res_type)
     fx::Format distance;
     double distance_inf = 1e4;
     kernels::LfsrConfig lfsr;

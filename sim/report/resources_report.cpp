@@ -1,5 +1,6 @@
 #include "report/resources_report.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <iomanip>
 
@@ -7,19 +8,28 @@ namespace hls4pc::report {
 
 using nlohmann::json;
 
-json quantities_json(const resources::Resources& r) {
+long long whole(double v, bool bram) { return resources::whole_count(v, bram); }
+
+json counts_json(const resources::Resources& r) {
+    json j = json::object();
+    for (std::size_t i = 0; i < resources::Resources::kCount; ++i) {
+        const std::string name = resources::Resources::kNames[i];
+        j[name] = whole(r[i], name == "bram18");
+    }
+    const long long b18 = whole(r.bram18, true);
+    j["bram36"] = (b18 + 1) / 2;
+    return j;
+}
+
+json fractions_json(const resources::Resources& r) {
     json j = json::object();
     for (std::size_t i = 0; i < resources::Resources::kCount; ++i) j[resources::Resources::kNames[i]] = r[i];
+    j["bram36"] = r.bram18;
     return j;
 }
 
 namespace {
-std::string k(double v) {
-    char b[32];
-    if (v >= 10000) std::snprintf(b, sizeof b, "%.1fk", v / 1000);
-    else std::snprintf(b, sizeof b, "%.0f", v);
-    return b;
-}
+std::string k(double v) { return resources::count_text(v); }
 std::string pct(double f) {
     char b[32];
     std::snprintf(b, sizeof b, "%.1f%%", 100 * f);
@@ -31,22 +41,27 @@ json resources_json(const ResourceReport& r) {
     const auto& e = r.estimate;
     json j;
     j["model_file"] = e.model_file;
-    j["total"] = quantities_json(e.total);
-    j["device"] = quantities_json(e.device.capacity());
+    j["total"] = counts_json(e.total);
+    j["band"] = {{"low", counts_json(e.total_low)}, {"high", counts_json(e.total_high)},
+                 {"utilisation_low", fractions_json(e.utilisation_low)},
+                 {"utilisation_high", fractions_json(e.utilisation_high)}};
+    j["fits"] = e.fits;
+    j["fits_safe"] = e.fits_safe;
+    j["device"] = counts_json(e.device.capacity());
     j["device"]["name"] = e.device.name;
     j["device"]["part"] = e.device.part;
-    j["utilisation"] = quantities_json(e.utilisation);
+    j["utilisation"] = fractions_json(e.utilisation);
     j["safe_fraction"] = e.safe_fraction;
     j["over"] = e.over;
     j["over_safe"] = e.over_safe;
     j["over_resources"] = e.over_resources;
     j["over_safe_resources"] = e.over_safe_resources;
-    j["stages_total"] = quantities_json(e.stages_total);
-    j["fifos_total"] = quantities_json(e.fifos_total);
-    j["shell"] = quantities_json(e.shell);
+    j["stages_total"] = counts_json(e.stages_total);
+    j["fifos_total"] = counts_json(e.fifos_total);
+    j["shell"] = counts_json(e.shell);
     j["stages"] = json::array();
     for (const auto& s : e.stages) {
-        json x = quantities_json(s.res);
+        json x = counts_json(s.res);
         x["name"] = s.name;
         x["kind"] = s.kind;
         x["notes"] = s.notes;
@@ -54,7 +69,7 @@ json resources_json(const ResourceReport& r) {
     }
     j["fifos"] = json::array();
     for (const auto& f : e.fifos) {
-        json x = quantities_json(f.res);
+        json x = counts_json(f.res);
         x["name"] = f.name;
         x["width_bits"] = f.width_bits;
         x["depth"] = f.depth_words;
@@ -72,7 +87,13 @@ json resources_json(const ResourceReport& r) {
                      {"mac_lanes", rl.mac_lanes},
                      {"detail", rl.detail},
                      {"fraction_reached", rl.samples_per_second > 0 ? r.samples_per_second / rl.samples_per_second : 0}};
-    if (!r.published.empty()) j["published"] = r.published;
+    if (!r.published.empty()) {
+        json p = json::object();
+        for (const auto& [key, v] : r.published)
+            if (key == "samples_per_second" || key == "gops") p[key] = v;
+            else p[key] = whole(v);
+        j["published"] = p;
+    }
     return j;
 }
 
@@ -80,30 +101,39 @@ void print_resources(std::ostream& o, const ResourceReport& r, bool per_stage) {
     const auto& e = r.estimate;
     const auto cap = e.device.capacity();
     auto mark = [&](double f) { return f > 1 ? " OVER" : f > e.safe_fraction ? " >" + pct(e.safe_fraction) : ""; };
-    o << "resources on " << e.device.name << " (" << e.device.part << "), model " << e.model_file << "\n";
-    o << "  " << std::left << std::setw(8) << "" << std::right << std::setw(10) << "estimate" << std::setw(10)
-      << "device" << std::setw(9) << "use";
+    o << "resources on " << e.device.name << " (" << e.device.part << "), model " << e.model_file
+      << " (estimates; the band is the model's measured-vs-model spread, docs/resources.md)\n";
+    o << "  " << std::left << std::setw(8) << "" << std::right << std::setw(10) << "estimate" << std::setw(19)
+      << "band" << std::setw(10) << "device" << std::setw(9) << "use" << std::setw(16) << "use (band)";
     if (!r.published.empty()) o << std::setw(10) << "paper";
     o << "\n";
     const struct {
         const char* name;
-        double v, c, f;
+        std::size_t field;
+        bool bram36;
         const char* paper;
-    } rows[] = {{"LUT", e.total.lut, cap.lut, e.utilisation.lut, "lut"},
-                {"FF", e.total.ff, cap.ff, e.utilisation.ff, "ff"},
-                {"BRAM18", e.total.bram18, cap.bram18, e.utilisation.bram18, nullptr},
-                {"BRAM36", e.total.bram36(), cap.bram18 / 2, e.utilisation.bram18, "bram"},
-                {"LUTRAM", e.total.lutram, cap.lutram, e.utilisation.lutram, nullptr},
-                {"DSP", e.total.dsp, cap.dsp, e.utilisation.dsp, "dsp"}};
+    } rows[] = {{"LUT", 0, false, "lut"},       {"FF", 1, false, "ff"},         {"BRAM18", 2, false, "bram18"},
+                {"BRAM36", 2, true, "bram36"}, {"LUTRAM", 3, false, nullptr}, {"DSP", 4, false, "dsp"}};
     for (const auto& row : rows) {
-        o << "  " << std::left << std::setw(8) << row.name << std::right << std::setw(10) << k(row.v) << std::setw(10)
-          << k(row.c) << std::setw(9) << pct(row.f);
+        const bool bram = row.field == 2;
+        auto count = [&](double v) {
+            long long n = whole(v, bram);
+            if (row.bram36) n = (n + 1) / 2;
+            return k((double)n);
+        };
+        const double f = e.utilisation[row.field];
+        o << "  " << std::left << std::setw(8) << row.name << std::right << std::setw(10) << count(e.total[row.field])
+          << std::setw(19) << (count(e.total_low[row.field]) + " - " + count(e.total_high[row.field])) << std::setw(10)
+          << count(cap[row.field]) << std::setw(9) << pct(f) << std::setw(16)
+          << (pct(e.utilisation_low[row.field]) + "-" + pct(e.utilisation_high[row.field]));
         if (!r.published.empty()) {
             auto it = row.paper ? r.published.find(row.paper) : r.published.end();
-            o << std::setw(10) << (it != r.published.end() ? k(it->second) : "");
+            o << std::setw(10) << (it != r.published.end() ? k((double)whole(it->second)) : "");
         }
-        o << mark(row.f) << "\n";
+        o << mark(f) << "\n";
     }
+    o << "  fits the device: " << e.fits << ", within " << pct(e.safe_fraction) << ": " << e.fits_safe
+      << " (band included: yes = its high end fits, no = even its low end does not, maybe = it straddles)\n";
     if (e.over) o << "  does NOT fit: over 100% of the device in " << e.over_resources.size() << " resource(s)\n";
     o << "  (stages " << k(e.stages_total.lut) << " LUT / " << k(e.stages_total.bram18) << " BRAM18, FIFOs "
       << k(e.fifos_total.lut) << " LUT / " << k(e.fifos_total.bram18) << " BRAM18, shell " << k(e.shell.lut)

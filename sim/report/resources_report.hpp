@@ -19,8 +19,13 @@ struct ResourceReport {
     std::map<std::string, double> published;
 };
 
-// {"lut": .., "ff": .., "bram18": .., "lutram": .., "dsp": ..}
-nlohmann::json quantities_json(const resources::Resources& r);
+// Counts in whole units: {"lut", "ff", "lutram", "dsp" rounded; "bram18" in whole RAMB18s
+// (rounded up), "bram36": the RAMB36 tiles they take, ceil(bram18 / 2)}.
+nlohmann::json counts_json(const resources::Resources& r);
+// Fractions (utilisation) as they are, the same keys; "bram36" = "bram18"'s fraction.
+nlohmann::json fractions_json(const resources::Resources& r);
+// One count as printed and written: a whole number (BRAM18 rounded up: whole blocks).
+long long whole(double v, bool bram = false);
 
 // "resources": {total, device, utilisation, over, over_safe, stages[], fifos[], roofline, published}
 nlohmann::json resources_json(const ResourceReport& r);

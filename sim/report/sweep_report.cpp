@@ -18,12 +18,6 @@ namespace {
 // Resources rounded to 0.01 (the models' fractional LUTs are not worth 17 digits), then the
 // shortest text that reads back as that double; rates and fractions to `digits` significant
 // digits. The same text on every machine (to_chars and printf round correctly).
-std::string amount(double v) {
-    const double r = std::round(v * 100) / 100;
-    char b[64];
-    const auto res = std::to_chars(b, b + sizeof b, r == 0 ? 0.0 : r);
-    return std::string(b, res.ptr);
-}
 std::string sig(double v, int digits) {
     char b[64];
     std::snprintf(b, sizeof b, "%.*g", digits, v);
@@ -78,7 +72,8 @@ void write_sweep_csv(std::ostream& out, const dse::ParameterSpace& space, std::s
             add(sig(r.samples_per_second, 10));
             add(std::to_string(r.latency_cycles));
             add(csv_field(r.bottleneck));
-            for (auto f : resources::Resources::kFields) add(amount(r.res.*f));
+            for (std::size_t i = 0; i < resources::Resources::kCount; ++i)
+                add(std::to_string(whole(r.res[i], i == 2)));  // whole counts, BRAM18 rounded up
             for (auto f : resources::Resources::kFields) add(sig(r.util.*f, 6));
             add(yes_no(r.fits));
             add(yes_no(r.fits_safe));
@@ -122,8 +117,8 @@ nlohmann::json sweep_json(const dse::ParameterSpace& space, std::size_t configs,
             o["samples_per_second"] = r.samples_per_second;
             o["latency_cycles"] = r.latency_cycles;
             o["bottleneck"] = r.bottleneck;
-            o["resources"] = quantities_json(r.res);
-            o["utilisation"] = quantities_json(r.util);
+            o["resources"] = counts_json(r.res);
+            o["utilisation"] = fractions_json(r.util);
             o["fits"] = r.fits;
             o["fits_safe"] = r.fits_safe;
         }

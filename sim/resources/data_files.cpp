@@ -57,7 +57,11 @@ const std::vector<SharedSection>& shared_sections() {
             .number("lutram_luts_per_bit", &MemoryCoeffs::lutram_luts_per_bit, "LUTs a bit of width per column",
                     FitTarget::None, 0, 64)
             .number("auto_lutram_max_depth", &MemoryCoeffs::auto_lutram_max_depth,
-                    "ram_style auto: LUTRAM at or below this depth, else BRAM", FitTarget::None, 0, 1 << 30),
+                    "ram_style auto: LUTRAM at or below this depth, else BRAM", FitTarget::None, 0, 1 << 30)
+            .number("mux_lut_per_input", &MemoryCoeffs::mux_lut_per_input,
+                    "register arrays: LUTs a bit per input of a read or write mux", FitTarget::None, 0, 64)
+            .number("decode_bits_per_lut", &MemoryCoeffs::decode_bits_per_lut,
+                    "register arrays: index bits a LUT of a write-enable decoder compares", FitTarget::None, 1, 64),
          [](ResourceModel& m) -> void* { return &m.memory; }},
         {SectionSchema<MultiplierCoeffs>("multiplier")
             .number("k_ceil", &MultiplierCoeffs::k_ceil, "LUT multiplier: k_ceil * s * ceil(s / ceil_bits)",
@@ -71,8 +75,10 @@ const std::vector<SharedSection>& shared_sections() {
             .number("dsp_b_bits", &MultiplierCoeffs::dsp_b_bits, "DSP multiplier port B width", FitTarget::None, 1, 128),
          [](ResourceModel& m) -> void* { return &m.multiplier; }},
         {SectionSchema<FifoCoeffs>("fifo")
-            .number("srl_max_depth", &FifoCoeffs::srl_max_depth, "SRL up to this depth (words), BRAM above",
-                    FitTarget::None, 0, 1 << 30)
+            .number("auto_srl_max_depth", &FifoCoeffs::auto_srl_max_depth,
+                    "a shift register (SRL) at or below this depth (words)", FitTarget::None, 0, 1 << 30)
+            .number("auto_srl_max_bits", &FifoCoeffs::auto_srl_max_bits,
+                    "... or at or below this many bits (depth x width); a memory above both", FitTarget::None, 0, 1e12)
             .number("srl_depth", &FifoCoeffs::srl_depth, "words a shift-register LUT holds", FitTarget::None, 1, 1 << 20)
             .number("ctrl_lut_per_addr_bit", &FifoCoeffs::ctrl_lut_per_addr_bit, "control LUTs an address bit")
             .number("ctrl_ff_per_addr_bit", &FifoCoeffs::ctrl_ff_per_addr_bit, "control FFs an address bit")
@@ -80,6 +86,20 @@ const std::vector<SharedSection>& shared_sections() {
             .number("base_lut", &FifoCoeffs::base_lut, "LUTs a FIFO")
             .number("base_ff", &FifoCoeffs::base_ff, "FFs a FIFO"),
          [](ResourceModel& m) -> void* { return &m.fifo; }},
+        {SectionSchema<BandCoeffs>("band")
+            .number("lut_low", &BandCoeffs::lut_low, "lowest measured / model LUT ratio", FitTarget::None, 0, 100)
+            .number("lut_high", &BandCoeffs::lut_high, "highest measured / model LUT ratio", FitTarget::None, 0, 100)
+            .number("ff_low", &BandCoeffs::ff_low, "lowest measured / model FF ratio", FitTarget::None, 0, 100)
+            .number("ff_high", &BandCoeffs::ff_high, "highest measured / model FF ratio", FitTarget::None, 0, 100)
+            .number("bram18_low", &BandCoeffs::bram18_low, "lowest measured / model BRAM18 ratio", FitTarget::None, 0, 100)
+            .number("bram18_high", &BandCoeffs::bram18_high, "highest measured / model BRAM18 ratio", FitTarget::None, 0,
+                    100)
+            .number("lutram_low", &BandCoeffs::lutram_low, "lowest measured / model LUTRAM ratio", FitTarget::None, 0, 100)
+            .number("lutram_high", &BandCoeffs::lutram_high, "highest measured / model LUTRAM ratio", FitTarget::None, 0,
+                    100)
+            .number("dsp_low", &BandCoeffs::dsp_low, "lowest measured / model DSP ratio", FitTarget::None, 0, 100)
+            .number("dsp_high", &BandCoeffs::dsp_high, "highest measured / model DSP ratio", FitTarget::None, 0, 100),
+         [](ResourceModel& m) -> void* { return &m.band; }},
         {SectionSchema<Resources>("shell")
             .number("lut", &Resources::lut, "LUTs of the shell (AXI DMA, interconnect, PS glue)")
             .number("ff", &Resources::ff, "FFs of the shell")
@@ -108,6 +128,12 @@ ResourceModel load_resource_model(const std::string& path) {
     if (m.shell.lutram > m.shell.lut)
         throw InputError(root.child("shell").where("lutram") + ": " + std::to_string(m.shell.lutram) +
                          " LUTs as memory, more than the shell's " + std::to_string(m.shell.lut) + " LUTs");
+    const Resources low = m.band.low(), high = m.band.high();
+    for (std::size_t i = 0; i < Resources::kCount; ++i)
+        if (low[i] > high[i])
+            throw InputError(root.child("band").where(std::string(Resources::kNames[i]) + "_low") + ": " +
+                             std::to_string(low[i]) + " is above " + Resources::kNames[i] + "_high " +
+                             std::to_string(high[i]) + "; expected low <= high");
     for (const graph::StageKindDescriptor* kind : graph::all_stage_kinds()) {
         const CoefficientSection section = kind->resources->coefficients();
         std::any& data = m.stages[section.name] = section.make();

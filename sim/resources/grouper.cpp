@@ -1,14 +1,24 @@
-// Grouper (URS/FPS sampling + kNN by selection + grouping, spec section 7). No FINN
-// counterpart: a structural model from the library's buffers and loops (docs/resources.md,
-// "Grouper" — the least certain model after the FF figures):
-//   buffers   points N x 3*WL, distances N x W_d, indices N x index_bits — each in
-//             ceil(X / bank_ports) banks, the X distance PEs reading X words a cycle; the
-//             features N x D*W_f and the URS sample order N x index_bits (FPS: the running
-//             distances, N x W_d in banks) in one bank; by grouper.ram_style;
-//   X PEs     3 subtractors and 2 adders of W_d bits in LUTs, 3 squarers W_d x W_d in LUTs
-//             or DSPs (grouper.pe_multiplier), pe_ff_stages registers of W_d bits;
-//   selection X candidates of W_d + index bits compared a cycle, the running minimum;
-//   output    the 2D-lane vector, the center's features and xyz in FFs; a control base.
+// Grouper: the library's grouper_urs (urs.hpp:289) and grouper_fps (fps.hpp:357) as written —
+// their arrays with the partitioning their pragmas ask for, their unrolled distance PEs at the
+// operand widths HLS narrows them to, their selection logic (docs/resources.md, "Grouper"):
+//   grouper_urs  pts[N], emb_buf[N]           cyclic factor=PEs  -> X banks
+//                dists[N], idxs[N]            block factor=PEs   -> X banks
+//                sampled_idx[G]                                  -> one memory
+//                idx_array[N]                 complete, indexed by i and i + rand_offset in
+//                                             loops unrolled by X -> N registers, 3X read
+//                                             muxes, 3X write sites (register_array_resources)
+//                X distance PEs (the distance loop, UNROLL factor=PEs), X chained
+//                compare-selects (the selection loop, UNROLL factor=PEs)
+//   grouper_fps  pts[N], dist_buf[N], dists[N], idxs[N]  cyclic factor=PEs -> X banks
+//                emb_buf[N] complete dim=2 (the D lanes of Embedding<D>) -> D banks of N
+//                sampled[G], fps_idx[G]                           -> one memory each
+//                X + 1 distance PEs (sampling UNROLL factor=PEs; the kNN distance loop is
+//                pipelined, not unrolled), 2X compare-selects in sampling (min and max), 1
+//                in the kNN selection
+// Features are stored as the library declares them, Embedding<D> of ap_fixed<32,16>
+// (grouper.embedding_bits), whatever format the stream carries: HLS keeps an array's
+// declared element width.
+#include <algorithm>
 #include <cmath>
 
 #include "resources/resource_model_of.hpp"
@@ -16,6 +26,29 @@
 namespace hls4pc::resources {
 
 namespace {
+
+std::string i(double v) { return std::to_string((long long)std::llround(v)); }
+
+// The widths of a distance PE's operators after HLS's bit-width narrowing: the difference of
+// two coordinates of the point format cast to the distance format (acc_t) has the point's
+// integer bits + 1 and the fraction bits both keep; the square is exact; the sum of three
+// squares needs two more bits, and of those the assignment to acc_t keeps its integer bits
+// (WRAP) above the squares' fraction bits. Never wider than acc_t.
+struct PeWidths {
+    int operand = 0, square = 0, sum = 0;
+};
+
+PeWidths pe_widths(const kernels::GrouperConfig& c) {
+    if (c.distance.use_double) return {64, 64, 64};  // double arithmetic: no narrowing modelled
+    const fx::Format& d = c.distance.format;
+    const int fd = d.width - d.int_bits, fp = c.WL - c.IWL;
+    const int f = std::min(fp, fd);
+    PeWidths w;
+    w.operand = std::max(1, std::min(d.width, c.IWL + f + 1));
+    w.square = 2 * w.operand;
+    w.sum = std::max(1, std::min(w.square + 2, d.int_bits + 2 * f));
+    return w;
+}
 
 int distance_bits(const kernels::GrouperConfig& c) { return c.distance.use_double ? 64 : c.distance.format.width; }
 
@@ -27,12 +60,12 @@ public:
             .number("base_lut", &C::base_lut, "control and the LFSR, LUTs", FitTarget::Lut)
             .number("base_ff", &C::base_ff, "control and the LFSR, FFs", FitTarget::Ff)
             .choice("ram_style", &C::ram_style, {"block", "distributed", "auto"}, "memory kind of its buffers")
-            .number("bank_ports", &C::bank_ports, "reads a buffer bank serves a cycle", FitTarget::None, 1, 64)
             .number("index_bits", &C::index_bits, "bits of a point index", FitTarget::None, 1, 64)
-            .choice("pe_multiplier", &C::pe_multiplier, {"lut", "dsp"}, "the distance PEs' squarers in LUTs or DSPs")
+            .number("embedding_bits", &C::embedding_bits, "bits of a stored feature (the library's Embedding)",
+                    FitTarget::None, 1, 64)
             .number("sub_lut_per_bit", &C::sub_lut_per_bit, "LUTs a bit of the 3 subtractors of a PE", FitTarget::Lut)
             .number("adder_lut_per_bit", &C::adder_lut_per_bit, "LUTs a bit of the 2 adders of a PE", FitTarget::Lut)
-            .number("pe_ff_stages", &C::pe_ff_stages, "registers a PE, in distance-format words", FitTarget::Ff)
+            .number("pe_ff_per_bit", &C::pe_ff_per_bit, "FFs a bit of each PE operator's output", FitTarget::Ff)
             .number("select_lut_per_bit", &C::select_lut_per_bit, "LUTs a distance + index bit, per candidate",
                     FitTarget::Lut)
             .number("select_ff_per_bit", &C::select_ff_per_bit,
@@ -43,36 +76,53 @@ public:
     StageResources estimate_stage(const graph::StageNode& n, const ResourceModel& m) const override {
         const auto& c = std::get<kernels::GrouperConfig>(n.config);
         const auto& k = m.stage<GrouperCoeffs>("grouper");
-        const std::uint64_t N = (std::uint64_t)c.N, X = (std::uint64_t)c.PEs;
-        const std::uint64_t banks = (std::uint64_t)std::ceil((double)X / k.bank_ports);
-        const std::uint64_t bank_depth = (N + banks - 1) / banks;
-        const std::uint64_t wd = (std::uint64_t)distance_bits(c), wi = (std::uint64_t)k.index_bits;
+        const bool urs = c.sampling == kernels::Sampling::URS;
+        const std::uint64_t N = (std::uint64_t)c.N, X = (std::uint64_t)c.PEs, G = (std::uint64_t)c.G,
+                            D = (std::uint64_t)c.D;
+        const std::uint64_t bank = (N + X - 1) / X;  // cyclic and block partitions alike
+        const std::uint64_t wd = (std::uint64_t)distance_bits(c), wi = (std::uint64_t)k.index_bits,
+                            we = (std::uint64_t)k.embedding_bits, wp = 3 * (std::uint64_t)c.WL;
         StageResources out;
         Resources& r = out.res;
-        auto mem = [&](const std::string& what, std::uint64_t width, std::uint64_t depth, std::uint64_t b) {
+        auto mem = [&](const std::string& what, std::uint64_t width, std::uint64_t depth, std::uint64_t banks) {
             std::string note;
-            r += memory_resources(m.memory, k.ram_style, width, depth, b, &note);
+            r += memory_resources(m.memory, k.ram_style, width, depth, banks, &note);
             out.notes.push_back(what + " " + note);
         };
-        mem("points", 3 * (std::uint64_t)c.WL, bank_depth, banks);
-        mem("distances", wd, bank_depth, banks);
-        mem("indices", wi, bank_depth, banks);
-        mem("features", (std::uint64_t)c.D * (std::uint64_t)c.feature.width, N, 1);
-        if (c.sampling == kernels::Sampling::URS) mem("URS order", wi, N, 1);
-        else mem("FPS distances", wd, bank_depth, banks);
+        mem("pts (cyclic X)", wp, bank, X);
+        mem("dists", wd, bank, X);
+        mem("idxs", wi, bank, X);
+        std::uint64_t pes = X, selects = X;
+        if (urs) {
+            // emb_buf[N] of Embedding<D>: the struct's data[D] field is an [N][D] array; cyclic
+            // on its first dimension, each bank holds ceil(N/X) rows of D features.
+            mem("emb_buf (cyclic X, D a row)", we, bank * D, X);
+            mem("sampled_idx", wi, G, 1);
+            std::string note;
+            r += register_array_resources(m.memory, wi, N, 3 * X, 3 * X, &note);
+            out.notes.push_back("idx_array " + note);
+        } else {
+            mem("dist_buf (cyclic X)", wd, bank, X);
+            mem("emb_buf (complete dim=2: a bank a feature)", we, N, D);
+            mem("sampled", wp, G, 1);
+            mem("fps_idx", wi, G, 1);
+            pes = X + 1;          // + the kNN distance loop's one (pipelined, not unrolled)
+            selects = 2 * X + 1;  // sampling: the min update and the max search a PE; kNN: one
+        }
 
-        const Resources pe = grouper_pe_cost(c, m);
-        r += (double)X * pe;
-        out.notes.push_back(std::to_string(X) + " distance PEs, squarers " + std::to_string(wd) + "x" +
-                            std::to_string(wd) + " in " + (k.pe_multiplier == "dsp" ? "DSPs" : "LUTs") + " (" +
-                            std::to_string((long long)std::llround(pe.lut)) + " LUT, " +
-                            std::to_string((long long)std::llround(pe.dsp)) + " DSP a PE)");
+        const Resources pe = grouper_pe_cost(c, m, n.res_type);
+        r += (double)pes * pe;
+        const PeWidths w = pe_widths(c);
+        out.notes.push_back(std::to_string(pes) + " distance PEs: differences " + std::to_string(w.operand) +
+                            " b, squarers " + std::to_string(w.operand) + "x" + std::to_string(w.operand) + " in " +
+                            (n.res_type == "dsp" ? "DSPs" : "LUTs") + ", sum " + std::to_string(w.sum) + " b (" +
+                            i(pe.lut) + " LUT, " + i(pe.ff) + " FF, " + i(pe.dsp) + " DSP a PE)");
 
         const double cand_bits = (double)(wd + wi);
-        r.lut += k.select_lut_per_bit * (double)X * cand_bits;
-        r.ff += k.select_ff_per_bit * (double)(X + 1) * cand_bits;
-        const double d_bits = (double)c.D * c.output_format().width;
-        r.ff += k.output_ff_per_bit * (2 * d_bits + (double)c.D * c.feature.width + 3.0 * c.WL);
+        r.lut += k.select_lut_per_bit * (double)selects * cand_bits;
+        r.ff += k.select_ff_per_bit * (double)(selects + 1) * cand_bits;
+        // The output Embedding<2D>, the center's Embedding<D> and the center point.
+        r.ff += k.output_ff_per_bit * (3.0 * (double)D * (double)we + (double)wp);
         r.lut += k.base_lut;
         r.ff += k.base_ff;
         return out;
@@ -81,14 +131,14 @@ public:
 
 }  // namespace
 
-Resources grouper_pe_cost(const kernels::GrouperConfig& c, const ResourceModel& m) {
+Resources grouper_pe_cost(const kernels::GrouperConfig& c, const ResourceModel& m, const std::string& res_type) {
     const auto& k = m.stage<GrouperCoeffs>("grouper");
-    const int wd = distance_bits(c);
+    const PeWidths w = pe_widths(c);
     Resources pe;
-    pe.lut = 3 * k.sub_lut_per_bit * wd + 2 * k.adder_lut_per_bit * wd;
-    if (k.pe_multiplier == "dsp") pe.dsp = 3 * multiplier_dsps(m.multiplier, wd, wd);
-    else pe.lut += 3 * multiplier_luts(m.multiplier, wd, wd);
-    pe.ff = k.pe_ff_stages * wd;
+    pe.lut = 3 * k.sub_lut_per_bit * w.operand + 2 * k.adder_lut_per_bit * w.sum;
+    if (res_type == "dsp") pe.dsp = 3 * multiplier_dsps(m.multiplier, w.operand, w.operand);
+    else pe.lut += 3 * multiplier_luts(m.multiplier, w.operand, w.operand);
+    pe.ff = k.pe_ff_per_bit * (3.0 * w.operand + 3.0 * w.square + w.sum);
     return pe;
 }
 

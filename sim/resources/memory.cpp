@@ -79,6 +79,35 @@ Resources memory_resources(const MemoryCoeffs& m, const std::string& ram_style, 
     return r;
 }
 
+double mux_luts(const MemoryCoeffs& m, std::uint64_t inputs) {
+    return inputs <= 1 ? 0.0 : m.mux_lut_per_input * (double)inputs;
+}
+
+Resources register_array_resources(const MemoryCoeffs& m, std::uint64_t width_bits, std::uint64_t entries,
+                                   std::uint64_t read_sites, std::uint64_t write_sites, std::string* note) {
+    Resources r;
+    if (width_bits == 0 || entries == 0) {
+        if (note) *note = "empty";
+        return r;
+    }
+    const double w = (double)width_bits, n = (double)entries;
+    r.ff = n * w;
+    const double reads = (double)read_sites * w * mux_luts(m, entries);
+    // A register written from one site needs no data mux (its enable holds the value).
+    const double write_mux = n * w * mux_luts(m, write_sites);
+    const double decode_luts_a_site = std::ceil((double)ceil_log2(entries) / m.decode_bits_per_lut);
+    const double decoders = n * (double)write_sites * decode_luts_a_site;
+    r.lut = reads + write_mux + decoders;
+    if (note) {
+        auto i = [](double v) { return std::to_string((long long)std::llround(v)); };
+        *note = i(n) + " x " + i(w) + " b as registers (partitioned complete, indexed by a variable): " + i(r.ff) +
+                " FF; " + std::to_string(read_sites) + " read muxes " + i(n) + ":1 (" + i(reads) + " LUT), " +
+                std::to_string(write_sites) + " write sites (data muxes " + i(write_mux) + " LUT, enable decoders " +
+                i(decoders) + " LUT)";
+    }
+    return r;
+}
+
 double multiplier_luts(const MultiplierCoeffs& c, int a_bits, int b_bits) {
     const double s = (double)a_bits + (double)b_bits;
     const double v = c.k_ceil * s * std::ceil(s / c.ceil_bits) + c.k_sum * s + c.k_prod * (double)a_bits * b_bits +
@@ -91,6 +120,18 @@ double multiplier_dsps(const MultiplierCoeffs& c, int a_bits, int b_bits) {
     const double one = std::ceil(a / c.dsp_a_bits) * std::ceil(b / c.dsp_b_bits);
     const double other = std::ceil(b / c.dsp_a_bits) * std::ceil(a / c.dsp_b_bits);
     return std::min(one, other);
+}
+
+long long whole_count(double v, bool bram) {
+    if (!std::isfinite(v)) return 0;
+    return bram ? (long long)std::ceil(v - 1e-9) : std::llround(v);
+}
+
+std::string count_text(double v, bool bram) {
+    std::string d = std::to_string(whole_count(v, bram));
+    const bool neg = !d.empty() && d[0] == '-';
+    for (int i = (int)d.size() - 3; i > (neg ? 1 : 0); i -= 3) d.insert((std::size_t)i, ",");
+    return d;
 }
 
 int ceil_log2(std::uint64_t x) {

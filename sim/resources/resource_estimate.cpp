@@ -52,6 +52,19 @@ ResourceEstimate estimate_resources(const graph::Graph& g, const std::vector<std
     }
     e.over = !e.over_resources.empty();
     e.over_safe = !e.over_safe_resources.empty();
+    const Resources low = m.band.low(), high = m.band.high();
+    double worst_low = 0, worst_high = 0;  // the largest utilisation at each end of the band
+    for (std::size_t i = 0; i < Resources::kCount; ++i) {
+        e.total_low[i] = low[i] * e.total[i];
+        e.total_high[i] = high[i] * e.total[i];
+        e.utilisation_low[i] = fraction(e.total_low[i], capacity[i]);
+        e.utilisation_high[i] = fraction(e.total_high[i], capacity[i]);
+        worst_low = std::max(worst_low, e.utilisation_low[i]);
+        worst_high = std::max(worst_high, e.utilisation_high[i]);
+    }
+    auto verdict = [&](double limit) { return worst_high <= limit ? "yes" : worst_low > limit ? "no" : "maybe"; };
+    e.fits = verdict(1.0);
+    e.fits_safe = verdict(m.safe_fraction);
     return e;
 }
 
@@ -115,7 +128,7 @@ public:
             } else if (s.kind() == "grouper") {
                 graph::StageNode ideal = s;
                 ideal.latency.schedule = graph::ScheduleSource::Ideal;
-                Grouper gr{s.name, ideal, grouper_pe_cost(std::get<kernels::GrouperConfig>(s.config), m), 0};
+                Grouper gr{s.name, ideal, grouper_pe_cost(std::get<kernels::GrouperConfig>(s.config), m, s.res_type), 0};
                 gr.floor = gr.cycles(std::get<kernels::GrouperConfig>(s.config).N);
                 groupers_.push_back(std::move(gr));
             }

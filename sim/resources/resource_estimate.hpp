@@ -24,7 +24,7 @@ struct FifoResourceEstimate {
     std::string name;  // the channel's name
     int width_bits = 0;
     std::uint64_t depth_words = 0;
-    std::string implementation;  // "srl", "bram" or "none" (depth 0)
+    std::string implementation;  // "srl", "lutram", "bram" or "none" (depth 0)
     Resources res;
 };
 
@@ -36,6 +36,11 @@ struct ResourceEstimate {
     Resources total;        // stages + FIFOs + shell
     Device device;
     Resources utilisation;  // total / device, per resource (fractions; lutram against the LUTRAM-capable LUTs)
+    // The model's uncertainty band (ResourceModel::band): the total's range and its utilisation's.
+    Resources total_low, total_high, utilisation_low, utilisation_high;
+    // Does it fit the device (100%) and the safe fraction, band included: "yes" (the band's
+    // high end fits), "no" (even its low end does not), "maybe" (the band straddles).
+    std::string fits, fits_safe;
     double safe_fraction = 0.8;
     bool over = false;       // some resource above 100% of the device
     bool over_safe = false;  // some resource above safe_fraction

@@ -44,8 +44,9 @@ std::unique_ptr<ResourceModelOf> make_dwc_resources();
 std::unique_ptr<ResourceModelOf> make_grouper_resources();
 std::unique_ptr<ResourceModelOf> make_label_select_resources();
 
-// A FIFO of `depth` words of `width_bits`: SRL up to fifo.srl_max_depth, BRAM above; 0
-// words = no FIFO. `implementation` is "srl", "bram" or "none".
+// A FIFO of `depth` words of `width_bits`: SRL when shallow or small (fifo.auto_srl_*), else
+// a memory by the memory rule; 0 words = no FIFO. `implementation` is "srl", "lutram",
+// "bram" or "none".
 struct FifoEstimate {
     std::string implementation;
     Resources res;
@@ -62,7 +63,8 @@ struct MacLaneCost {
     double dsp_lane_dsps = 0;  // ... and its DSPs
 };
 MacLaneCost mvau_lane_cost(const kernels::MvauConfig& c, const ResourceModel& m);
-// One distance PE of a grouper (3 subtractors, 3 squarers, 2 adders, its registers).
-Resources grouper_pe_cost(const kernels::GrouperConfig& c, const ResourceModel& m);
+// One distance PE of a grouper (3 subtractors, 3 squarers, 2 adders, its registers) at the
+// operand widths HLS narrows them to; squarers in DSPs when res_type is "dsp".
+Resources grouper_pe_cost(const kernels::GrouperConfig& c, const ResourceModel& m, const std::string& res_type = "lut");
 
 }  // namespace hls4pc::resources

@@ -18,6 +18,7 @@ struct MvauCoeffs {
     double weight_ff_per_bit = 0;      // the weight word out of the memory (PE*SIMD lanes)
     double product_ff_stages = 0;      // registered products, LUT multipliers
     double dsp_product_ff_stages = 0;  // the same with DSPs (their registers are inside the DSP)
+    double tree_levels_per_stage = 0;  // adder-tree levels between pipeline registers (0: none registered)
     double acc_ff_per_bit = 0;         // accumulators, a PE
     double output_ff_per_bit = 0;      // the output word, a PE
 };
@@ -56,12 +57,11 @@ struct LabelSelectCoeffs {
 struct GrouperCoeffs {
     double base_lut = 0, base_ff = 0;  // control, the LFSR
     std::string ram_style;             // "block", "distributed" or "auto" for its buffers
-    double bank_ports = 0;             // reads a bank serves a cycle (BRAM true dual port: 2)
-    double index_bits = 0;             // point indices (index and sample buffers)
-    std::string pe_multiplier;         // "lut" or "dsp": the distance PEs' squarers
-    double sub_lut_per_bit = 0;        // 3 subtractors a PE
-    double adder_lut_per_bit = 0;      // 2 adders a PE (sum of 3 squares)
-    double pe_ff_stages = 0;           // registers a PE, in distance-format words
+    double index_bits = 0;             // point indices (the library's ap_uint<16>)
+    double embedding_bits = 0;         // a feature as the library stores it (Embedding<D>: ap_fixed<32,16>)
+    double sub_lut_per_bit = 0;        // 3 subtractors a PE, narrowed operand bits
+    double adder_lut_per_bit = 0;      // 2 adders a PE (sum of 3 squares), narrowed sum bits
+    double pe_ff_per_bit = 0;          // registers a bit of each PE operator's output (3 differences, 3 squares, the sum)
     double select_lut_per_bit = 0;     // selection: per candidate, distance + index bits
     double select_ff_per_bit = 0;      // running minimum and candidates, distance + index bits
     double output_ff_per_bit = 0;      // the output vector (2D feature lanes) and the center

@@ -174,7 +174,7 @@ TEST_CASE("calibrate CLI: reports made from known coefficients are fitted back t
     CHECK(fitted.name == base.name);
     CHECK(fitted.stage<resources::LaneCoeffs>("maxpool").base_lut == base.stage<resources::LaneCoeffs>("maxpool").base_lut);
     CHECK(fitted.stage<resources::GrouperCoeffs>("grouper").base_lut == base.stage<resources::GrouperCoeffs>("grouper").base_lut);
-    CHECK(fitted.fifo.srl_max_depth == base.fifo.srl_max_depth);
+    CHECK(fitted.fifo.auto_srl_max_bits == base.fifo.auto_srl_max_bits);
     CHECK(fitted.shell.lut == base.shell.lut);
     CHECK(fitted.multiplier.k_ceil == base.multiplier.k_ceil);
 

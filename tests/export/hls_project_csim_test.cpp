@@ -74,9 +74,11 @@ std::size_t csim_matches(const fs::path& scratch, const std::string& vendor, con
     return compared;
 }
 
-// `frames` real ModelNet40 frames (when ../shared has them) and `frames` bundled ones.
+// `frames` real ModelNet40 frames (when ../shared has them) and, when `bundled_too` or no real
+// frames exist, `frames` bundled ones. A C-simulated frame costs ~25 s of CI: the default
+// folding sees both data sets, the other foldings one of them.
 std::vector<Frames> golden_dumps(const fs::path& scratch, const std::string& pipeline, const std::string& name,
-                                 int frames) {
+                                 int frames, bool bundled_too) {
     std::vector<Frames> out;
     const std::string real = testsupport::shared_dir() + "/data/modelnet40-real/ply_data_test0.h5";
     // The bundled frames through their list file: `run` on the bundled directory itself would
@@ -84,9 +86,10 @@ std::vector<Frames> golden_dumps(const fs::path& scratch, const std::string& pip
     const std::string bundled = std::string(HLS4PC_SOURCE_DIR) + "/data/procedural40/test_files.txt";
     std::vector<std::pair<std::string, std::string>> data = {
         {"--data " + shell_word(bundled), std::to_string(frames) + " bundled procedural40 frame(s)"}};
-    if (fs::exists(real))
+    if (fs::exists(real)) {
+        if (!bundled_too) data.clear();
         data.insert(data.begin(), {"--data " + shell_word(real), std::to_string(frames) + " real ModelNet40 frame(s)"});
-    else WARN("no " << real << ": the C simulation runs on bundled frames only");
+    } else WARN("no " << real << ": the C simulation runs on bundled frames only");
     for (std::size_t i = 0; i < data.size(); ++i) {
         const fs::path d = scratch / ("golden-" + name + "-" + std::to_string(i));
         auto r = run_cli("run --functional --no-float --frames " + std::to_string(frames) + " --limit " +
@@ -100,13 +103,14 @@ std::vector<Frames> golden_dumps(const fs::path& scratch, const std::string& pip
 }
 
 // One configuration end to end; the figure is printed for the closing note.
-void prove(const std::string& name, const std::string& pipeline, const fs::path& scratch, int frames) {
+void prove(const std::string& name, const std::string& pipeline, const fs::path& scratch, int frames,
+           bool bundled_too) {
     const std::string vendor = verified_vendor(scratch);
     if (vendor.empty()) {
         WARN("no ../shared/vendor: the C-simulation proof is skipped");
         return;
     }
-    const std::size_t compared = csim_matches(scratch, vendor, pipeline, golden_dumps(scratch, pipeline, name, frames), name);
+    const std::size_t compared = csim_matches(scratch, vendor, pipeline, golden_dumps(scratch, pipeline, name, frames, bundled_too), name);
     WARN(name << ": streams x frames identical: " << compared);
     CHECK(compared > 0);
     fs::remove_all(scratch);
@@ -117,7 +121,7 @@ void prove(const std::string& name, const std::string& pipeline, const fs::path&
 TEST_CASE("export-hls --project: the library's kernels in C simulation match run --dump-dir, default folding, "
           "bundled weights with requant stages",
           "[export][csim]") {
-    prove("default", "--weights " + shell_word(kBundledWeights), testsupport::scratch_dir("hls-project-default"), 2);
+    prove("default", "--weights " + shell_word(kBundledWeights), testsupport::scratch_dir("hls-project-default"), 1, true);
 }
 
 TEST_CASE("export-hls --project: the library's kernels in C simulation match run --dump-dir, library-strict "
@@ -130,7 +134,7 @@ TEST_CASE("export-hls --project: the library's kernels in C simulation match run
                       << "  s1.pre0.net1: {pe: 8, simd: 4}\n  s2.transfer: {pe: 4, simd: 16}\n"
                       << "  s4.pos0.net2: {pe: 4, simd: 4}\n  fc2: {pe: 4, simd: 2}\n";
     prove("strict", "--hw " + shell_word(hw) + " --library-strict --weights " + shell_word(kLibraryModesWeights),
-          scratch, 1);
+          scratch, 1, false);
 }
 
 TEST_CASE("export-hls --project: the library's kernels in C simulation match run --dump-dir, another folding "
@@ -143,7 +147,7 @@ TEST_CASE("export-hls --project: the library's kernels in C simulation match run
                       << "  embed: {pe: 4, simd: 1}\n  s1.transfer: {pe: 2, simd: 16}\n"
                       << "  s2.pre0.net1: {pe: 4, simd: 2}\n  s3.pos0.net1: {pe: 4, simd: 8}\n"
                       << "  fc1: {pe: 2, simd: 4}\n  fc3: {pe: 4, simd: 2}\n";
-    prove("refold", "--hw " + shell_word(hw) + " --weights " + shell_word(kBundledWeights), scratch, 1);
+    prove("refold", "--hw " + shell_word(hw) + " --weights " + shell_word(kBundledWeights), scratch, 1, false);
 }
 
 TEST_CASE("export-hls --project refuses a foreign non-empty directory", "[export]") {

@@ -62,9 +62,9 @@ TEST_CASE("resources: the bundled resource model and device table load", "[resou
     const ResourceModel m = load_resource_model(default_resource_model_path());
     CHECK(!m.name.empty());
     CHECK(m.safe_fraction == Approx(0.8));
-    CHECK(m.fifo.srl_max_depth == 256);
+    CHECK(m.fifo.auto_srl_max_bits == 1024);
     CHECK(m.memory.lutram_depth == 64);
-    CHECK(m.stage<resources::GrouperCoeffs>("grouper").ram_style == "block");
+    CHECK(m.stage<resources::GrouperCoeffs>("grouper").ram_style == "auto");
     CHECK(m.shell.lut > 0);
 
     const auto devices = load_devices(default_devices_path());
@@ -121,8 +121,8 @@ TEST_CASE("resources: resource model errors name the file and the field", "[reso
     CHECK(msg.find("mvau.bogus") != std::string::npos);
     CHECK(msg.find("unknown field") != std::string::npos);
     // A missing coefficient.
-    msg = model_error(replaced(text, "  srl_max_depth: 256", ""));
-    CHECK(msg.find("fifo.srl_max_depth") != std::string::npos);
+    msg = model_error(replaced(text, "  auto_srl_max_bits: 1024", ""));
+    CHECK(msg.find("fifo.auto_srl_max_bits") != std::string::npos);
     CHECK(msg.find("missing") != std::string::npos);
     // Out of range / not a number.
     msg = model_error(replaced(text, "safe_fraction: 0.8", "safe_fraction: 2"));
@@ -132,9 +132,9 @@ TEST_CASE("resources: resource model errors name the file and the field", "[reso
     CHECK(msg.find("mvau.base_lut") != std::string::npos);
     CHECK(msg.find("lots") != std::string::npos);
     // A choice.
-    msg = model_error(replaced(text, "  pe_multiplier: lut", "  pe_multiplier: carry"));
-    CHECK(msg.find("grouper.pe_multiplier") != std::string::npos);
-    CHECK(msg.find("lut, dsp") != std::string::npos);
+    msg = model_error(replaced(text, "  ram_style: auto            # its arrays", "  ram_style: carry           # its arrays"));
+    CHECK(msg.find("grouper.ram_style") != std::string::npos);
+    CHECK(msg.find("block, distributed, auto") != std::string::npos);
     // An unknown section.
     msg = model_error(text + "\nurs: {base_lut: 1}\n");
     CHECK(msg.find("'urs'") != std::string::npos);

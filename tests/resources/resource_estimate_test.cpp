@@ -75,7 +75,11 @@ TEST_CASE("resources: default config: every stage's bill is finite and positive,
         CHECK(f.depth_words == depths[i]);
         CHECK(f.width_bits == g.channels[i].width_bits());
         CHECK(finite_nonnegative(f.res));
-        CHECK(f.implementation == (f.depth_words <= 256 ? "srl" : "bram"));
+        // HLS's FIFO binding: SRL when shallow or small, else a memory by the memory rule.
+        const bool srl = (double)f.depth_words <= m.fifo.auto_srl_max_depth ||
+                         (double)f.width_bits * (double)f.depth_words <= m.fifo.auto_srl_max_bits;
+        CHECK(f.implementation ==
+              (srl ? "srl" : (double)f.depth_words <= m.memory.auto_lutram_max_depth ? "lutram" : "bram"));
         CHECK((f.implementation == "bram") == (f.res.bram18 > 0));
         fifos += f.res;
     }
@@ -196,7 +200,7 @@ TEST_CASE("resources: roofline: never below a folding that fits", "[resources][r
     CHECK(r.samples_per_second >= folding_sps * (1 - 1e-9));
     // With the whole grouper budget forced small, the kNN bound binds.
     ResourceModel m2 = m;
-    m2.stage<GrouperCoeffs>("grouper").sub_lut_per_bit = 200;  // distance PEs of ~23 k LUTs: a few fit
+    m2.stage<GrouperCoeffs>("grouper").sub_lut_per_bit = 850;  // distance PEs (9-bit differences) of ~23 k LUTs: a few fit
     const Roofline k = roofline(g, find_device(devices, "zc706"), m2, 100);
     CHECK(k.binding == "knn");
     CHECK(k.samples_per_second <= k.knn_bound_sps * (1 + 1e-9));

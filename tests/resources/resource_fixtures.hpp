@@ -15,7 +15,7 @@ inline hls4pc::resources::ResourceModel round_model() {
     ResourceModel m;
     m.name = "round";
     m.safe_fraction = 0.8;
-    m.memory = MemoryCoeffs{64, 1, 128};
+    m.memory = MemoryCoeffs{64, 1, 128, 0.25, 5};
     m.multiplier = MultiplierCoeffs{2, 6, -1, 0, 0, 25, 18};  // FINN's form: 80 LUT for 8 x 8
     auto& v = m.stage<MvauCoeffs>("mvau");
     v.base_lut = 300;
@@ -28,6 +28,7 @@ inline hls4pc::resources::ResourceModel round_model() {
     v.input_ff_per_bit = 1;
     v.weight_ff_per_bit = 1;
     v.product_ff_stages = 1;
+    v.tree_levels_per_stage = 0;  // no tree registers unless a test sets them
     v.dsp_product_ff_stages = 0;
     v.acc_ff_per_bit = 1;
     v.output_ff_per_bit = 1;
@@ -49,16 +50,15 @@ inline hls4pc::resources::ResourceModel round_model() {
     g.base_lut = 100;
     g.base_ff = 100;
     g.ram_style = "block";
-    g.bank_ports = 2;
     g.index_bits = 16;
-    g.pe_multiplier = "lut";
+    g.embedding_bits = 32;
     g.sub_lut_per_bit = 1;
     g.adder_lut_per_bit = 1;
-    g.pe_ff_stages = 7;
+    g.pe_ff_per_bit = 1;
     g.select_lut_per_bit = 2;
     g.select_ff_per_bit = 1;
     g.output_ff_per_bit = 1;
-    m.fifo = FifoCoeffs{256, 32, 2, 2, 1, 0, 0};
+    m.fifo = FifoCoeffs{2, 1024, 32, 2, 2, 1, 0, 0};  // Vitis HLS autosrl: <= 2 words or <= 1024 bits
     m.shell = Resources{1000, 2000, 4, 100, 0};
     return m;
 }
@@ -73,6 +73,7 @@ inline hls4pc::graph::StageNode mvau_node(int in, int out, int pe, int simd, con
     n.res_type = res_type;
     n.pixels_in = n.pixels_out = 16;
     n.macs_per_frame = 16.0 * in * out;
+    n.latency.schedule = hls4pc::graph::ScheduleSource::Ideal;  // FINN's MVAU structure; tests set as-written
     return n;
 }
 
