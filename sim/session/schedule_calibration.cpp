@@ -43,35 +43,10 @@ std::string recorded_path(const std::string& file, const std::string& relative_t
     return config_path(file, relative_to);
 }
 
-struct Maps {
-    std::map<std::string, std::string> stage_of;  // lower(module) -> stage
-    std::map<std::string, bool> used;
-};
-
-Maps parse_maps(const graph::Graph& g, const std::vector<std::string>& maps) {
-    Maps m;
-    for (const auto& s : maps) {
-        const auto eq = s.find('=');
-        if (eq == std::string::npos || eq == 0 || eq + 1 == s.size())
-            throw InputError("--map '" + s + "': expected MODULE=STAGE (a report's top module and a stage name)");
-        const std::string module = s.substr(0, eq), stage = s.substr(eq + 1);
-        if (g.stage_index(stage) < 0)
-            throw InputError("--map '" + s + "': no stage '" + stage + "' in the graph (stages: " + some_stages(g) + ")");
-        const std::string key = lower(module);
-        if (m.stage_of.count(key) && m.stage_of[key] != stage)
-            throw InputError("--map '" + s + "': module '" + module + "' is already mapped to stage '" + m.stage_of[key] + "'");
-        m.stage_of[key] = stage;
-        m.used[key] = false;
-    }
-    return m;
-}
-
-std::string match(const graph::Graph& g, Maps& maps, const std::string& module, std::string* how) {
-    const std::string key = lower(module);
-    if (auto it = maps.stage_of.find(key); it != maps.stage_of.end()) {
-        maps.used[key] = true;
+std::string match(const graph::Graph& g, ModuleMaps& maps, const std::string& module, std::string* how) {
+    if (std::string stage = maps.find(module); !stage.empty()) {
         if (how) *how = "--map";
-        return it->second;
+        return stage;
     }
     if (how) *how = "name";
     return stage_of_module(g, module);
@@ -138,6 +113,37 @@ std::string config_path(const std::string& path, const std::string& dir) {
     return rel.empty() ? abs.string() : rel.string();
 }
 
+ModuleMaps::ModuleMaps(const graph::Graph& g, const std::vector<std::string>& maps) {
+    for (const auto& s : maps) {
+        const auto eq = s.find('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 == s.size())
+            throw InputError("--map '" + s + "': expected MODULE=STAGE (a report's module or instance and a stage name)");
+        const std::string module = s.substr(0, eq), stage = s.substr(eq + 1);
+        if (g.stage_index(stage) < 0)
+            throw InputError("--map '" + s + "': no stage '" + stage + "' in the graph (stages: " + some_stages(g) + ")");
+        const std::string key = lower(module);
+        if (stage_of_.count(key) && stage_of_[key] != stage)
+            throw InputError("--map '" + s + "': module '" + module + "' is already mapped to stage '" + stage_of_[key] + "'");
+        stage_of_[key] = stage;
+        used_[key] = false;
+    }
+}
+
+std::string ModuleMaps::find(const std::string& module) {
+    const std::string key = lower(module);
+    auto it = stage_of_.find(key);
+    if (it == stage_of_.end()) return "";
+    used_[key] = true;
+    return it->second;
+}
+
+std::vector<std::string> ModuleMaps::unused() const {
+    std::vector<std::string> out;
+    for (const auto& [module, used] : used_)
+        if (!used) out.push_back(module + "=" + stage_of_.at(module));
+    return out;
+}
+
 std::string stage_of_module(const graph::Graph& g, const std::string& module) {
     const std::string m = lower(module), stripped = strip_top(m);
     for (const auto& s : g.stages) {
@@ -149,7 +155,7 @@ std::string stage_of_module(const graph::Graph& g, const std::string& module) {
 
 ScheduleCalibration calibrate_schedules(const graph::Graph& g, const ScheduleCalibrationOptions& o) {
     ScheduleCalibration out;
-    Maps maps = parse_maps(g, o.maps);
+    ModuleMaps maps(g, o.maps);
     out.csynth_files = io::find_csynth_reports(o.csynth_dir);
     if (out.csynth_files.empty() && o.cosim.empty())
         throw InputError("--csynth " + o.csynth_dir + ": no csynth.xml or *_csynth.xml report under it");
@@ -243,12 +249,11 @@ ScheduleCalibration calibrate_schedules(const graph::Graph& g, const ScheduleCal
         s.schedule.cosim_latency = lat;
         s.schedule.cosim_interval = iv;
     }
-    for (const auto& [module, used] : maps.used)
-        if (!used) {
-            const std::string w = "--map " + module + "=" + maps.stage_of[module] + ": no report has that module";
-            spdlog::warn("{}", w);
-            out.warnings.push_back(w);
-        }
+    for (const auto& m : maps.unused()) {
+        const std::string w = "--map " + m + ": no report has that module";
+        spdlog::warn("{}", w);
+        out.warnings.push_back(w);
+    }
     for (const auto& st : g.stages)
         if (auto it = by_stage.find(st.name); it != by_stage.end()) out.stages.push_back(it->second);
     return out;

@@ -10,6 +10,7 @@
 // and ignored when they match nothing.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,6 +49,22 @@ ScheduleCalibration calibrate_schedules(const graph::Graph& g, const ScheduleCal
 // `path` as a file in `dir` names it: relative when the two share a top-level folder, else
 // absolute (how OUT records its base and the reports).
 std::string config_path(const std::string& path, const std::string& dir);
+
+// `--map MODULE=STAGE` options (calibrate --write-hw, --utilization, --finn-json), checked
+// against the graph when made: InputError for one without '=', a stage the graph has not,
+// a module mapped to two stages. Modules are compared case-insensitively.
+class ModuleMaps {
+public:
+    ModuleMaps(const graph::Graph& g, const std::vector<std::string>& maps);
+    // The stage `module` is mapped to, "" if none; a map found counts as used.
+    std::string find(const std::string& module);
+    // "module=STAGE" of every map find() never returned (a warning: a typo in a name).
+    std::vector<std::string> unused() const;
+
+private:
+    std::map<std::string, std::string> stage_of_;  // lower(module) -> stage
+    std::map<std::string, bool> used_;
+};
 
 // The stage a module name matches by the naming rule (no --map), or "".
 std::string stage_of_module(const graph::Graph& g, const std::string& module);
