@@ -266,9 +266,23 @@ CsynthReport read_csynth(const std::string& path) {
     return r;
 }
 
-CalibrationResult calibrate(const std::string& dir, const ResourceModel& model) {
-    CalibrationResult r;
-    r.before = model;
+std::vector<std::string> stage_kinds() { return kinds(); }
+
+graph::StageNode calibration_stage(const std::string& kind, io::ConfigNode& p, std::string* summary) {
+    if (p.has("kind")) (void)p.text("kind");
+    const graph::StageKindDescriptor& descriptor = graph::stage_kind(kind);
+    graph::StageNode node = descriptor.calibration_stage(p);
+    p.reject_unknown_keys();
+    for (const auto& key : p.keys_read())
+        if (key != "kind" && !graph::documents(descriptor.calibration_params, key))
+            throw std::logic_error("stage kind '" + kind + "': calibrate reads parameter '" + key +
+                                   "', which its descriptor does not document");
+    if (summary) *summary = summary_of(p);
+    return node;
+}
+
+std::vector<CalibrationModule> csynth_modules(const std::string& dir, std::vector<std::string>& skipped) {
+    std::vector<CalibrationModule> out;
     std::vector<std::string> files;
     try {
         files = io::find_csynth_reports(dir);
@@ -322,29 +336,26 @@ CalibrationResult calibrate(const std::string& dir, const ResourceModel& model) 
             mod.source = side;
         }
         if (kind.empty()) {
-            r.skipped.push_back(file + ": no " + fs::path(side).filename().string() + " beside it and the module name '" +
-                                rep.top + "' names no stage kind (docs/calibrate.md)");
+            skipped.push_back(file + ": no " + fs::path(side).filename().string() + " beside it and the module name '" +
+                              rep.top + "' names no stage kind (docs/calibrate.md)");
             continue;
         }
         io::ConfigNode p(params, where, "");
-        if (p.has("kind")) (void)p.text("kind");
         mod.kind = kind;
-        const graph::StageKindDescriptor& descriptor = graph::stage_kind(kind);
-        mod.node = descriptor.calibration_stage(p);
-        p.reject_unknown_keys();
-        for (const auto& key : p.keys_read())
-            if (key != "kind" && !graph::documents(descriptor.calibration_params, key))
-                throw std::logic_error("stage kind '" + kind + "': calibrate reads parameter '" + key +
-                                       "', which its descriptor does not document");
+        mod.node = calibration_stage(kind, p, &mod.params);
         mod.node.name = mod.name;
-        mod.params = summary_of(p);
-        r.modules.push_back(std::move(mod));
+        out.push_back(std::move(mod));
     }
-    if (r.modules.empty()) {
-        std::string why;
-        for (const auto& s : r.skipped) why += "\n  " + s;
-        throw InputError("--csynth " + dir + ": no report could be mapped to a stage kind:" + why);
-    }
+    return out;
+}
+
+CalibrationResult fit_modules(std::vector<CalibrationModule> modules, std::vector<std::string> skipped,
+                              const ResourceModel& model) {
+    if (modules.empty()) throw std::logic_error("calibrate: fit_modules without modules");
+    CalibrationResult r;
+    r.before = model;
+    r.modules = std::move(modules);
+    r.skipped = std::move(skipped);
     ResourceModel after = model;
     for (const auto& kind : kinds()) {
         std::vector<const CalibrationModule*> mods;
@@ -364,6 +375,49 @@ CalibrationResult calibrate(const std::string& dir, const ResourceModel& model) 
         m.after = resource_model_of(m.kind).estimate(m.node, after);
     }
     return r;
+}
+
+CalibrationResult calibrate(const std::string& dir, const ResourceModel& model) {
+    std::vector<std::string> skipped;
+    auto modules = csynth_modules(dir, skipped);
+    if (modules.empty()) {
+        std::string why;
+        for (const auto& s : skipped) why += "\n  " + s;
+        throw InputError("--csynth " + dir + ": no report could be mapped to a stage kind:" + why);
+    }
+    return fit_modules(std::move(modules), std::move(skipped), model);
+}
+
+std::vector<KindError> per_kind_errors(const CalibrationResult& r) {
+    std::vector<KindError> out;
+    for (const auto& kind : kinds())
+        for (std::size_t q = 0; q < Resources::kCount; ++q) {
+            KindError e;
+            e.kind = kind;
+            e.resource = Resources::kNames[q];
+            e.fitted = e.resource == "lut" || e.resource == "ff";
+            double sb = 0, sa = 0;
+            for (const auto& m : r.modules) {
+                if (m.kind != kind || !m.known[q]) continue;
+                const double meas = m.measured[q];
+                if (meas <= 0) {
+                    ++e.zero;
+                    if (m.after[q] >= 0.5) ++e.zero_but_modelled;
+                    continue;
+                }
+                const double b = (m.before[q] - meas) / meas, a = (m.after[q] - meas) / meas;
+                sb += b * b;
+                sa += a * a;
+                ++e.n;
+            }
+            if (e.n == 0 && e.zero == 0) continue;
+            if (e.n > 0) {
+                e.before = std::sqrt(sb / (double)e.n);
+                e.after = std::sqrt(sa / (double)e.n);
+            }
+            out.push_back(e);
+        }
+    return out;
 }
 
 std::string update_model_text(const std::string& text, const std::string& file, const CalibrationResult& r) {

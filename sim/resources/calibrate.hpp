@@ -15,25 +15,35 @@
 // `hls4pc-sim info KIND` lists them); the parameters a report's stage takes are the kind's
 // calibration_stage (sim/stages/<kind>.cpp, docs/calibrate.md).
 // BRAM18 and DSP are structural (memory tiling, DSP tiles): compared, not fitted.
+// Post-synthesis measurements (Vivado's hierarchical utilisation report, FINN's
+// post_synth_resources.json) are matched to stages by session/measured_calibration.hpp and
+// fitted here by fit_modules, beside or instead of csynth modules.
 #pragma once
 
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "graph/graph.hpp"
+#include "io/yaml_config.hpp"
 #include "resources/resources.hpp"
 
 namespace hls4pc::resources {
 
 struct CalibrationModule {
     std::string file;     // the report
-    std::string name;     // its top module name, else the file name
+    int line = 0;         // the row / key in it (measured reports; 0 for csynth)
+    std::string name;     // its top module name, else the file name; a measured report's instance or node
+    std::string stage;    // the graph stage it was matched to ("" for csynth and sidecar kinds)
     std::string kind;     // stage kind
-    std::string source;   // where kind and parameters came from: the sidecar file or "module name"
-    std::string params;   // the parameters, one line ("pe 4, simd 8, ...")
+    std::string source;   // where kind and parameters came from: the sidecar file, "module name", "instance name", "--map"
+    std::string params;   // the parameters, one line ("pe 4, simd 8, ..."), or "stage <name> of <hw>"
     graph::StageNode node;
-    Resources measured;   // lut, ff, bram18, dsp (csynth reports no LUTRAM split)
+    Resources measured;   // what the report gives, per `known`
+    // Which of measured's fields (Resources::kFields order: lut, ff, bram18, lutram, dsp) the
+    // report states: csynth has no LUTRAM split, FINN's JSON only SRLs (no LUTRAMs).
+    std::array<bool, Resources::kCount> known{true, true, true, false, true};
     Resources before, after;  // the model's estimate with the old and the new coefficients
 };
 
@@ -70,9 +80,41 @@ struct CsynthReport {
 // is absent), DSP48E (Vivado HLS) or DSP (Vitis HLS) taken when present (else 0).
 CsynthReport read_csynth(const std::string& path);
 
-// Reads every report under `dir` (io::find_csynth_reports), maps each to a stage, fits. A
-// malformed report or sidecar is an InputError naming the file; no usable report is one too.
+// The modules of every report under `dir` (io::find_csynth_reports), each mapped to a stage
+// kind and parameters; reports that name no kind are appended to `skipped`. A malformed
+// report or sidecar is an InputError naming the file.
+std::vector<CalibrationModule> csynth_modules(const std::string& dir, std::vector<std::string>& skipped);
+
+// The stage a kind's calibrate parameters describe (a csynth sidecar, a name's tokens, a FINN
+// sidecar entry): the kind's descriptor builds it and checks the values; an unknown key, a
+// missing required one or a value the kernel refuses is an InputError at p's place.
+// `summary` gets the parameters in one line.
+graph::StageNode calibration_stage(const std::string& kind, io::ConfigNode& p, std::string* summary);
+
+// Every stage kind's name (the descriptors', in registry order).
+std::vector<std::string> stage_kinds();
+
+// Fits every kind that has modules (of any report source) and fills each module's before /
+// after. `modules` must not be empty (std::logic_error); the caller says why none was found.
+CalibrationResult fit_modules(std::vector<CalibrationModule> modules, std::vector<std::string> skipped,
+                              const ResourceModel& model);
+
+// csynth_modules + fit_modules; no usable report under `dir` is an InputError.
 CalibrationResult calibrate(const std::string& dir, const ResourceModel& model);
+
+// The rms relative error (model - measured) / measured of one kind and resource over the
+// kind's modules whose report states that resource as non-zero (a zero cannot be divided
+// by; those are counted in `zero` and the estimate printed beside them).
+struct KindError {
+    std::string kind, resource;  // resource: Resources::kNames
+    std::size_t n = 0, zero = 0;
+    std::size_t zero_but_modelled = 0;  // of `zero`: the model (after) gives more than 0 (a structural miss)
+    double before = 0, after = 0;
+    bool fitted = false;         // lut and ff are fitted; bram18, lutram, dsp compared
+};
+// Per kind (registry order), per resource in Resources::kNames order; only the pairs some
+// report states (n + zero > 0).
+std::vector<KindError> per_kind_errors(const CalibrationResult& r);
 
 // The model file's text with each fitted coefficient's value replaced in place (block-style
 // YAML `section:` / `  key: value  # comment`), everything else byte for byte. InputError
