@@ -1,7 +1,10 @@
-// `hls4pc-sim calibrate --csynth DIR`: fits the resource model's coefficients to Vivado HLS
-// csynth.xml reports of single modules and prints, per module, the model's relative error
-// before and after (sim/resources/calibrate.hpp, docs/calibrate.md). With --out, writes the
-// model file with only the fitted values changed.
+// `hls4pc-sim calibrate --csynth DIR | --utilization FILE.rpt | --finn-json FILE.json`: fits the
+// resource model's coefficients to Vivado HLS csynth.xml reports of single modules and/or to
+// post-synthesis measurements of a whole design's stages (Vivado's hierarchical utilisation
+// report, FINN's post_synth_resources.json, matched to the --hw graph's stages), and prints,
+// per module and per kind, the model's relative error before and after
+// (sim/resources/calibrate.hpp, sim/session/measured_calibration.hpp, docs/calibrate.md).
+// With --out, writes the model file with only the fitted values changed.
 // With --write-hw OUT.yaml instead: matches each report's top module to a stage of the graph
 // of --hw and writes a hw config (base: --hw) whose matched stages take `schedule: report`
 // with the reports' (and --cosim reports') numbers (session/schedule_calibration.hpp,
@@ -9,6 +12,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -23,6 +27,7 @@
 #include "resources/calibrate.hpp"
 #include "resources/resources.hpp"
 #include "session/pipeline_setup.hpp"
+#include "session/measured_calibration.hpp"
 #include "session/schedule_calibration.hpp"
 #include "timing/estimate.hpp"
 #include "util/atomic_file.hpp"
@@ -34,6 +39,7 @@ namespace {
 
 struct CalibrateOptions {
     std::string csynth;
+    std::vector<std::string> utilization, finn_json;
     std::string model_file;
     std::string out;
     // Schedules (--write-hw)
@@ -189,28 +195,79 @@ double rms(const std::vector<double>& v) {
     return v.empty() ? 0 : std::sqrt(s / (double)v.size());
 }
 
+std::string pct(double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.1f%%", 100 * x);
+    return b;
+}
+
+// A measured figure, "-" where the report does not state it.
+std::string figure(const resources::Resources& r, const std::array<bool, resources::Resources::kCount>& known,
+                   std::size_t q) {
+    if (!known[q]) return "-";
+    char b[32];
+    std::snprintf(b, sizeof b, "%.0f", r[q]);
+    return b;
+}
+
+std::string source_list(const CalibrateOptions& o) {
+    std::string s;
+    auto add = [&](const std::string& x) { s += (s.empty() ? "" : ", ") + x; };
+    if (!o.csynth.empty()) add(o.csynth);
+    for (const auto& f : o.utilization) add(f);
+    for (const auto& f : o.finn_json) add(f);
+    return s;
+}
+
 int run_calibrate(const CalibrateOptions& o) {
     const std::string model_path = o.model_file.empty() ? resources::default_resource_model_path() : o.model_file;
     const resources::ResourceModel model = resources::load_resource_model(model_path);
-    const resources::CalibrationResult r = resources::calibrate(o.csynth, model);
+    std::vector<resources::CalibrationModule> modules;
+    std::vector<std::string> skipped;
+    if (!o.csynth.empty()) modules = resources::csynth_modules(o.csynth, skipped);
+    session::MeasuredReports measured;
+    const bool has_measured = !o.utilization.empty() || !o.finn_json.empty();
+    if (has_measured) {
+        session::PipelineOptions po;
+        po.hw = o.hw;
+        const graph::Graph g = session::build_pipeline(po);
+        session::MeasuredReportOptions mo;
+        mo.utilization = o.utilization;
+        mo.finn_json = o.finn_json;
+        mo.maps = o.maps;
+        mo.hw = o.hw.empty() ? graph::default_hw_path() : o.hw;
+        measured = session::read_measured_reports(g, model, mo);
+        for (auto& m : measured.modules) modules.push_back(std::move(m));
+        skipped.insert(skipped.end(), measured.skipped.begin(), measured.skipped.end());
+    }
+    if (modules.empty()) {
+        std::string why;
+        for (const auto& s : skipped) why += "\n  " + s;
+        throw InputError((o.csynth.empty() ? std::string() : "--csynth " + o.csynth + ": ") +
+                         "no report could be mapped to a stage kind (" + source_list(o) + "):" + why);
+    }
+    const resources::CalibrationResult r = resources::fit_modules(std::move(modules), skipped, model);
     for (const auto& s : r.skipped) spdlog::warn("skipped {}", s);
 
+    using resources::Resources;
     auto& out = std::cout;
     out << "calibrate: " << r.modules.size() << " report(s) used, " << r.skipped.size() << " skipped, from "
-        << o.csynth << "; model " << model_path << " (" << model.name << ")\n\n";
+        << source_list(o) << "; model " << model_path << " (" << model.name << ")\n\n";
     out << "module                       kind           LUT  before     err   after     err        FF  before     "
-           "err   after     err  BRAM18 model  DSP model\n";
+           "err   after     err  BRAM18 model  DSP model  LUTRAM model\n";
     std::vector<double> lb, la, fb, fa;
     for (const auto& m : r.modules) {
-        char line[400];
+        char line[480];
         auto e = [](double est, double meas) { return rel(est, meas); };
+        const std::string name = m.stage.empty() ? m.name : m.stage;
         std::snprintf(line, sizeof line,
-                      "%-28s %-12s %7.0f %7.0f %7s %7.0f %7s   %7.0f %7.0f %7s %7.0f %7s  %6.0f %5.0f %4.0f %5.0f\n",
-                      m.name.substr(0, 28).c_str(), m.kind.c_str(), m.measured.lut, m.before.lut,
+                      "%-28s %-12s %7.0f %7.0f %7s %7.0f %7s   %7.0f %7.0f %7s %7.0f %7s  %6s %5.0f %4s %5.0f %7s %5.0f\n",
+                      name.substr(0, 28).c_str(), m.kind.c_str(), m.measured.lut, m.before.lut,
                       e(m.before.lut, m.measured.lut).c_str(), m.after.lut, e(m.after.lut, m.measured.lut).c_str(),
                       m.measured.ff, m.before.ff, e(m.before.ff, m.measured.ff).c_str(), m.after.ff,
-                      e(m.after.ff, m.measured.ff).c_str(), m.measured.bram18, m.after.bram18, m.measured.dsp,
-                      m.after.dsp);
+                      e(m.after.ff, m.measured.ff).c_str(), figure(m.measured, m.known, 2).c_str(), m.after.bram18,
+                      figure(m.measured, m.known, 4).c_str(), m.after.dsp, figure(m.measured, m.known, 3).c_str(),
+                      m.after.lutram);
         out << line;
         if (m.measured.lut > 0) {
             lb.push_back((m.before.lut - m.measured.lut) / m.measured.lut);
@@ -221,11 +278,89 @@ int run_calibrate(const CalibrateOptions& o) {
             fa.push_back((m.after.ff - m.measured.ff) / m.measured.ff);
         }
     }
-    char line[200];
+    char line[400];
     std::snprintf(line, sizeof line, "rms relative error: LUT %.1f%% -> %.1f%%, FF %.1f%% -> %.1f%%\n", 100 * rms(lb),
                   100 * rms(la), 100 * rms(fb), 100 * rms(fa));
     out << line;
-    out << "(BRAM18 and DSP are structural — memory tiling, DSP tiles — and compared, not fitted)\n";
+    out << "(BRAM18, DSP and LUTRAM are structural — memory tiling, DSP tiles — and compared, not fitted; "
+           "'-': the report does not state it)\n";
+
+    // Per kind, one column a resource: "before -> after" over the modules whose report states
+    // it as non-zero ([k]: only k of the kind's modules do); "-" none does.
+    out << "\nper kind: rms relative error before -> after (LUT and FF fitted; LUTRAM, BRAM18 and DSP compared)\n";
+    std::snprintf(line, sizeof line, "  %-12s %3s  %-22s %-22s %-22s %-22s %-22s\n", "kind", "n", "LUT", "FF", "LUTRAM",
+                  "BRAM18", "DSP");
+    out << line;
+    const auto errors = resources::per_kind_errors(r);
+    std::vector<std::string> misses;
+    for (const auto& kind : resources::stage_kinds()) {
+        std::size_t count = 0;
+        for (const auto& m : r.modules) count += m.kind == kind;
+        if (!count) continue;
+        std::string cells[Resources::kCount];
+        for (std::size_t q = 0; q < Resources::kCount; ++q) cells[q] = "-";
+        for (const auto& k : errors) {
+            if (k.kind != kind) continue;
+            std::size_t q = 0;
+            while (q < Resources::kCount && Resources::kNames[q] != k.resource) ++q;
+            if (k.n) cells[q] = pct(k.before) + " -> " + pct(k.after) + (k.n < count ? " [" + std::to_string(k.n) + "]" : "");
+            if (k.zero_but_modelled)
+                misses.push_back(kind + " " + k.resource + ": " + std::to_string(k.zero_but_modelled) + " of " +
+                                 std::to_string(k.zero) + " module(s) measured 0, modelled > 0");
+        }
+        // Printed in the header's order: LUT, FF, LUTRAM, BRAM18, DSP.
+        std::snprintf(line, sizeof line, "  %-12s %3zu  %-22s %-22s %-22s %-22s %-22s\n", kind.c_str(), count,
+                      cells[0].c_str(), cells[1].c_str(), cells[3].c_str(), cells[2].c_str(), cells[4].c_str());
+        out << line;
+    }
+    for (const auto& m : misses) out << "  (" << m << ")\n";
+
+    bool any_measured = false;
+    for (const auto& m : r.modules) any_measured = any_measured || m.line > 0;
+    if (any_measured) {
+        out << "\nmatched (stage <- instance or node, where, how)\n";
+        for (const auto& m : r.modules)
+            if (m.line > 0)
+                out << "  " << (m.stage.empty() ? m.name + " (" + m.params + ")" : m.stage) << " <- " << m.name << "  ("
+                    << m.file << ":" << m.line << ", " << m.source << ")\n";
+    }
+    if (!measured.fifos.empty()) {
+        out << "\nFIFOs (measured; the FIFO model's figures for the shape its module names; not fitted)\n";
+        for (const auto& f : measured.fifos) {
+            std::string shape = f.width_bits && f.depth ? std::to_string(*f.width_bits) + " x " + std::to_string(*f.depth)
+                                                        : std::string("shape not named");
+            const std::string leaf = f.name.substr(f.name.find_last_of('/') + 1);
+            const std::string where = fs::path(f.file).filename().string() + ":" + std::to_string(f.line);
+            std::snprintf(line, sizeof line, "  %-36s %-28s %-16s LUT %6s FF %6s BRAM18 %4s LUTRAM %6s",
+                          leaf.substr(0, 36).c_str(), where.c_str(), shape.c_str(), figure(f.measured, f.known, 0).c_str(), figure(f.measured, f.known, 1).c_str(),
+                          figure(f.measured, f.known, 2).c_str(), figure(f.measured, f.known, 3).c_str());
+            out << line;
+            if (f.model) {
+                std::snprintf(line, sizeof line, "  model %s: LUT %.0f FF %.0f BRAM18 %.0f LUTRAM %.0f",
+                              f.model->implementation.c_str(), f.model->res.lut, f.model->res.ff, f.model->res.bram18,
+                              f.model->res.lutram);
+                out << line;
+            }
+            out << "\n";
+        }
+    }
+    for (const auto& t : measured.totals) {
+        Resources attributed;
+        for (const auto& m : r.modules)
+            if (m.file == t.file) attributed += m.measured;
+        for (const auto& f : measured.fifos)
+            if (f.file == t.file) attributed += f.measured;
+        std::snprintf(line, sizeof line,
+                      "\n%s: design total (%s) LUT %s FF %s BRAM18 %s DSP %s; matched stages and FIFOs: LUT %.0f (%s), "
+                      "FF %.0f (%s)\n",
+                      t.file.c_str(), t.name.c_str(), figure(t.measured, t.known, 0).c_str(),
+                      figure(t.measured, t.known, 1).c_str(), figure(t.measured, t.known, 2).c_str(),
+                      figure(t.measured, t.known, 4).c_str(), attributed.lut,
+                      t.measured.lut > 0 ? pct(attributed.lut / t.measured.lut).c_str() : "-", attributed.ff,
+                      t.measured.ff > 0 ? pct(attributed.ff / t.measured.ff).c_str() : "-");
+        out << line;
+    }
+
     out << "\ncoefficients\n";
     for (const auto& f : r.fits) {
         out << "  " << f.kind << " " << f.resource << ": " << f.note << "\n";
@@ -237,6 +372,7 @@ int run_calibrate(const CalibrateOptions& o) {
         }
     }
     for (const auto& s : r.skipped) out << "skipped: " << s << "\n";
+    for (const auto& w : measured.warnings) out << "warning: " << w << "\n";
     if (!o.out.empty()) {
         std::ifstream in(model_path, std::ios::binary);
         std::stringstream ss;
@@ -258,25 +394,46 @@ int run_calibrate(const CalibrateOptions& o) {
 void add_calibrate_command(CLI::App& parent, CommandRun& run) {
     auto o = std::make_shared<CalibrateOptions>();
     CLI::App* cmd = parent.add_subcommand(
-        "calibrate", "fit resource-model coefficients to Vivado HLS csynth.xml reports (one module each)");
-    cmd->add_option("--csynth", o->csynth, "directory searched recursively for csynth.xml / *_csynth.xml")->required();
+        "calibrate", "fit resource-model coefficients to Vivado HLS csynth.xml reports (one module each) or to measured "
+        "post-synthesis utilisation (Vivado report_utilization -hierarchical, FINN post_synth_resources.json)");
+    cmd->add_option("--csynth", o->csynth, "directory searched recursively for csynth.xml / *_csynth.xml");
+    cmd->add_option("--utilization", o->utilization,
+                    "a Vivado `report_utilization -hierarchical` text report (.rpt) of an exported design; its "
+                    "stage_<ident>_U0 instances are the --hw graph's stages (repeatable)");
+    cmd->add_option("--finn-json", o->finn_json,
+                    "a FINN post_synth_resources.json; nodes map to stages by --map or the sidecar "
+                    "<name>_params.yaml (repeatable)");
     cmd->add_option("--model-file", o->model_file, "resource model to start from (default hw_config/resource_model.yaml)");
     cmd->add_option("--out", o->out, "write the updated resource model here");
     cmd->add_option("--write-hw", o->write_hw,
                     "instead of fitting resources: write a hw config (base: --hw) whose stages take their schedule "
-                    "from the reports (schedule: report); estimate --hw OUT plays it");
-    cmd->add_option("--hw", o->hw, "with --write-hw: the hw config whose stages the reports are matched to "
-                                   "(default hw_config/zc706_pointmlp_lite.yaml)");
+                    "from the csynth reports (schedule: report); estimate --hw OUT plays it");
+    cmd->add_option("--hw", o->hw, "with --write-hw, --utilization or --finn-json: the hw config whose stages the "
+                                   "reports are matched to (default hw_config/zc706_pointmlp_lite.yaml)");
     cmd->add_option("--cosim", o->cosim, "with --write-hw: a <top>_cosim.rpt whose measured latency/interval the "
                                          "stage takes (repeatable)");
-    cmd->add_option("--map", o->maps, "with --write-hw: MODULE=STAGE, the stage a report's module is (repeatable; "
-                                      "default: the stage named like the module, '.' as '_', an optional _top)");
+    cmd->add_option("--map", o->maps, "MODULE=STAGE: the stage a report's module, instance (name or path) or FINN "
+                                      "node is (repeatable; with --write-hw, --utilization or --finn-json)");
     cmd->callback([o, &run] {
         run = [o] {
-            if (!o->write_hw.empty()) return run_calibrate_schedules(*o);
-            if (!o->hw.empty() || !o->cosim.empty() || !o->maps.empty())
-                throw InputError(std::string(!o->hw.empty() ? "--hw" : !o->cosim.empty() ? "--cosim" : "--map") +
-                                 ": only with --write-hw (matching reports to stages for schedules)");
+            const bool measured = !o->utilization.empty() || !o->finn_json.empty();
+            if (o->csynth.empty() && !measured)
+                throw InputError("calibrate: no reports: give --csynth DIR (HLS csynth.xml reports), --utilization "
+                                 "FILE.rpt (Vivado report_utilization -hierarchical) or --finn-json FILE.json (FINN "
+                                 "post_synth_resources.json), or several");
+            if (!o->write_hw.empty()) {
+                if (measured)
+                    throw InputError(std::string(!o->utilization.empty() ? "--utilization" : "--finn-json") +
+                                     ": not with --write-hw (schedules come from csynth.xml and cosim reports; "
+                                     "post-synthesis utilisation has no cycles)");
+                if (o->csynth.empty()) throw InputError("--write-hw: needs --csynth DIR (the reports whose schedules it writes)");
+                return run_calibrate_schedules(*o);
+            }
+            if (!o->cosim.empty()) throw InputError("--cosim: only with --write-hw (matching reports to stages for schedules)");
+            if (!measured && (!o->hw.empty() || !o->maps.empty()))
+                throw InputError(std::string(!o->hw.empty() ? "--hw" : "--map") +
+                                 ": only with --write-hw, --utilization or --finn-json (matching reports to the "
+                                 "graph's stages)");
             return run_calibrate(*o);
         };
     });

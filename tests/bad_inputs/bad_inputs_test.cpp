@@ -350,7 +350,7 @@ int run_corpus_file(const std::string& file_name) {
 const std::vector<std::string> kCorpusFiles = {"hex_dump.json",  "format.json",       "config.json",
                                                "stage_params.json", "dataset.json",  "weights.json",
                                                "npz.json",       "command_line.json", "dump_dirs.json",
-                                               "hls_reports.json"};
+                                               "hls_reports.json", "measured_reports.json"};
 
 }  // namespace
 
@@ -377,3 +377,6 @@ TEST_CASE("bad inputs: npz import", "[bad_inputs]") { run_corpus_file("npz.json"
 TEST_CASE("bad inputs: command-line values", "[bad_inputs]") { CHECK(run_corpus_file("command_line.json") > 0); }
 TEST_CASE("bad inputs: dump directories and export outputs", "[bad_inputs]") { CHECK(run_corpus_file("dump_dirs.json") > 0); }
 TEST_CASE("bad inputs: synthesis reports (calibrate --write-hw)", "[bad_inputs]") { CHECK(run_corpus_file("hls_reports.json") > 0); }
+TEST_CASE("bad inputs: post-synthesis utilisation reports (calibrate --utilization, --finn-json)", "[bad_inputs]") {
+    CHECK(run_corpus_file("measured_reports.json") > 0);
+}
