@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <regex>
 #include <string>
@@ -115,8 +116,13 @@ TEST_CASE("calibrate --utilization: instance names match stages, the fit moves t
 TEST_CASE("calibrate: 2022.2 table, FINN JSON (sidecar kinds, --map) and csynth together", "[app][calibrate][utilization]") {
     testsupport::ScratchDir d("calibrate-finn");
     const std::string json = fixture("finn_post_synth_resources.json");
-    const auto r = testsupport::run_cli("calibrate --utilization " + fixture("vivado_2022_2_utilization_hier.rpt") +
-                                        " --finn-json " + json +
+    // One csynth report of a ReLU module, named by the naming convention.
+    std::ofstream(d.file("relu_csynth.xml"))
+        << "<?xml version=\"1.0\"?>\n<profile>\n<UserAssignments><Part>xc7z045-ffg900-2</Part>"
+           "<TopModelName>relu_ch128_simd8</TopModelName></UserAssignments>\n<AreaEstimates><Resources>"
+           "<BRAM_18K>0</BRAM_18K><DSP48E>0</DSP48E><FF>140</FF><LUT>97</LUT></Resources></AreaEstimates>\n</profile>\n";
+    const auto r = testsupport::run_cli("calibrate --csynth " + d.path.string() + " --utilization " +
+                                        fixture("vivado_2022_2_utilization_hier.rpt") + " --finn-json " + json +
                                         " --map StreamingDataWidthConverter_hls_0=s2.transfer.dwc");
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
@@ -130,7 +136,9 @@ TEST_CASE("calibrate: 2022.2 table, FINN JSON (sidecar kinds, --map) and csynth 
     CHECK_THAT(r.err, Contains("LabelSelect_hls_0"));
     CHECK_THAT(r.out, Contains(json + ": design total ((top)) LUT 24718"));
     // FINN's JSON has SRLs but no LUTRAMs: no LUTRAM figure is compared for its modules.
-    CHECK_THAT(r.out, Contains("15 report(s) used, 1 skipped"));
+    // 11 stages of the table, 4 FINN nodes, 1 csynth module; all ReLUs in one fit.
+    CHECK_THAT(r.out, Contains("16 report(s) used, 1 skipped"));
+    CHECK_THAT(r.out, Contains("relu_ch128_simd8") && Contains("relu lut: 5 reports"));
 }
 
 TEST_CASE("calibrate --utilization: --map overrides the instance name; bad inputs are exit 2",
