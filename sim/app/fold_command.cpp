@@ -15,6 +15,7 @@
 #include "dse/fold.hpp"
 #include "report/resources_report.hpp"
 #include "resources/resources.hpp"
+#include "session/schedule_calibration.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
@@ -66,7 +67,9 @@ int run_fold(const FoldCliOptions& o) {
     const auto devices =
         resources::load_devices(o.pipeline.devices.empty() ? resources::default_devices_path() : o.pipeline.devices);
     const resources::Device device = resources::find_device(devices, o.device.empty() ? pl.hw.device : o.device);
-    dse::FoldProblem problem(pl.model, pl.hw, model, device, o.max_util);
+    std::shared_ptr<const io::WeightsFile> weights;
+    if (pl.weights) weights = std::make_shared<const io::WeightsFile>(*pl.weights);
+    dse::FoldProblem problem(pl.model, pl.hw, model, device, o.max_util, weights);
     dse::FoldOptions fo;
     fo.target_sps = o.target_sps;
     fo.allow_dsp = o.allow_dsp;
@@ -144,9 +147,11 @@ int run_fold(const FoldCliOptions& o) {
     out << "  " << r.evaluations << " foldings evaluated\n";
 
     if (!o.out.empty()) {
-        const std::string base = fs::absolute(pl.hw.file).lexically_normal().string();
-        const std::string model_path =
-            o.pipeline.model.empty() ? "" : fs::absolute(o.pipeline.model).lexically_normal().string();
+        // Relative to the written file's folder where they share a top-level folder (a
+        // folded config kept beside its base in a repository stays valid in any clone).
+        const std::string out_dir = fs::absolute(o.out).parent_path().string();
+        const std::string base = session::config_path(pl.hw.file, out_dir);
+        const std::string model_path = o.pipeline.model.empty() ? "" : session::config_path(o.pipeline.model, out_dir);
         write_file_atomically(o.out, [&](std::ostream& f) { f << dse::folded_config_yaml(problem, r, base, model_path); });
         out << "wrote " << o.out << " (estimate --hw " << o.out << ")\n";
     }
@@ -205,6 +210,9 @@ void add_fold_command(CLI::App& parent, CommandRun& run) {
     cmd->add_option("--model", o->pipeline.model, "model topology (default: the hw config's model)");
     cmd->add_option("--hw", o->pipeline.hw, "hardware config to fold (default: hw_config/zc706_pointmlp_lite.yaml)");
     add_schedule_options(cmd, o->pipeline);
+    cmd->add_option("--weights", o->pipeline.weights,
+                    "a trained model's weights (HDF5): its formats decide where requant stages go, as in `run` "
+                    "(default: the hw config's formats)");
     cmd->add_option("--device", o->device, "device name or part (default: the hw config's device)");
     cmd->add_option("--max-util", o->max_util, "fraction of every device resource the folding may use (0.8)");
     cmd->add_option("--out", o->out, "write the folded hardware config (YAML) here");

@@ -54,8 +54,12 @@ double FoldBudget::cost(const Resources& use, const CostWeights& w) const {
 }
 
 FoldProblem::FoldProblem(graph::ModelSpec model, graph::HwSpec base, resources::ResourceModel resource_model,
-                         resources::Device device, double max_util)
-    : model_(std::move(model)), base_(std::move(base)), rm_(std::move(resource_model)), device_(std::move(device)) {
+                         resources::Device device, double max_util, std::shared_ptr<const io::WeightsFile> weights)
+    : model_(std::move(model)),
+      base_(std::move(base)),
+      rm_(std::move(resource_model)),
+      device_(std::move(device)),
+      weights_(std::move(weights)) {
     if (!(max_util > 0 && max_util <= 1.0))
         throw InputError(describe_bad_value("--max-util", std::to_string(max_util), "a fraction in (0, 1]"));
     budget_.max_util = max_util;
@@ -68,6 +72,7 @@ FoldProblem::FoldProblem(graph::ModelSpec model, graph::HwSpec base, resources::
     // The template graph: the minimal folding (every layer present, lanes 1).
     graph::BuildOptions b;
     b.with_weights = false;
+    b.weights_file = weights_.get();
     const graph::Graph g = graph::build_graph(model_, hw_for(minimal_folding()), b);
     check::enforce_strict_library(g, base_.file);
     find_layer_stages(g);
@@ -189,6 +194,7 @@ FoldEval FoldProblem::evaluate(const Folding& f) const {
     try {
         graph::BuildOptions b;
         b.with_weights = false;
+        b.weights_file = weights_.get();
         const graph::Graph g = graph::build_graph(model_, hw_for(f), b);
         const timing::Estimate t = timing::estimate(g);
         e.cycles_per_frame = t.cycles_per_frame;

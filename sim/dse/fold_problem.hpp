@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "graph/graph.hpp"
 #include "graph/hw_spec.hpp"
 #include "graph/model_spec.hpp"
+#include "io/weights_file.hpp"
 #include "resources/resource_estimate.hpp"
 #include "resources/resources.hpp"
 
@@ -77,8 +79,11 @@ struct FoldEval {
 // evaluates foldings of it.
 class FoldProblem {
 public:
+    // `weights`: a trained model's file, whose formats (not raws) the graphs take — they decide
+    // where requant stages go (docs/library-compat.md); null = the hw config's formats.
     FoldProblem(graph::ModelSpec model, graph::HwSpec base, resources::ResourceModel resource_model,
-                resources::Device device, double max_util);
+                resources::Device device, double max_util,
+                std::shared_ptr<const io::WeightsFile> weights = nullptr);
 
     // One MVAU layer and the stages its folding decides.
     struct Layer {
@@ -133,6 +138,7 @@ private:
     graph::HwSpec base_;
     resources::ResourceModel rm_;
     resources::Device device_;
+    std::shared_ptr<const io::WeightsFile> weights_;
     FoldBudget budget_;
     std::vector<Layer> layers_;
     std::vector<graph::StageNode> groupers_;
