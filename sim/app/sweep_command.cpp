@@ -89,7 +89,8 @@ int run_sweep_command(const SweepOptions& o) {
         summary << "fastest that fits: config " << best->config << ", " << sps(*best) << " samples/s"
                 << (o.timed ? " (timed)" : "") << " (" << best->cycles_per_frame << " cycles/frame analytic, bottleneck "
                 << best->bottleneck
-                << "), " << (long long)best->res.lut << " LUT, " << best->res.bram18 << " BRAM18\n";
+                << "), " << resources::count_text(best->res.lut) << " LUT, "
+                << resources::count_text(best->res.bram18, true) << " BRAM18\n";
     return 0;
 }
 }  // namespace

@@ -73,6 +73,21 @@ resources::CalibrationModule stage_module(const graph::Graph& g, const std::stri
     return mod;
 }
 
+// A matched stage's measurement, recorded: where it came from and what was measured; URAM,
+// which no model has, a warning.
+void record_module(MeasuredReports& out, resources::CalibrationModule mod, const std::string& file, int line,
+                   const std::string& name, const std::string& how, const std::string& here,
+                   const std::optional<double>& uram) {
+    mod.file = file;
+    mod.line = line;
+    mod.name = name;
+    mod.source = how;
+    if (uram && *uram > 0)
+        out.warnings.push_back(here + ": " + std::to_string((long long)*uram) +
+                               " URAM, which the resource model does not have (not compared)");
+    out.modules.push_back(std::move(mod));
+}
+
 void add_utilization(const graph::Graph& g, const resources::ResourceModel& model, ModuleMaps& maps,
                      const MeasuredReportOptions& o, const std::string& file, MeasuredReports& out,
                      std::map<std::string, std::string>& seen) {
@@ -139,15 +154,8 @@ void add_utilization(const graph::Graph& g, const resources::ResourceModel& mode
                              "; keep one report of the design, or --map one of them to another stage");
         seen[stage] = here;
         resources::CalibrationModule mod = stage_module(g, stage, o.hw);
-        mod.file = file;
-        mod.line = r.line;
-        mod.name = r.path;
-        mod.source = how;
         mod.measured = measured_of(r, mod.known);
-        if (r.uram && *r.uram > 0)
-            out.warnings.push_back(here + ": " + std::to_string((long long)*r.uram) +
-                                   " URAM, which the resource model does not have (not compared)");
-        out.modules.push_back(std::move(mod));
+        record_module(out, std::move(mod), file, r.line, r.path, how, here, r.uram);
         taken[i] = true;
         ++matched;
     }
@@ -243,15 +251,8 @@ void add_finn(const graph::Graph& g, ModuleMaps& maps, const MeasuredReportOptio
             seen[stage] = here;
             mod = stage_module(g, stage, o.hw);
         }
-        mod.file = file;
-        mod.line = n.line;
-        mod.name = n.name;
-        mod.source = how;
         mod.measured = measured_of(n, mod.known);
-        if (n.uram && *n.uram > 0)
-            out.warnings.push_back(here + ": " + std::to_string((long long)*n.uram) +
-                                   " URAM, which the resource model does not have (not compared)");
-        out.modules.push_back(std::move(mod));
+        record_module(out, std::move(mod), file, n.line, n.name, how, here, n.uram);
     }
     if (entries.IsMap())
         for (const auto& kv : entries) {
