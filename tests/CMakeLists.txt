@@ -12,5 +12,12 @@ target_compile_definitions(hls4pc-tests PRIVATE
   HLS4PC_SIM_EXE="$<TARGET_FILE:hls4pc-sim>"
   HLS4PC_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 add_dependencies(hls4pc-tests hls4pc-sim)
+if(HLS4PC_SANITIZE)
+  # The sanitizer suite checks the library and the CLI, which keep ASan and UBSan; the test
+  # sources themselves get ASan only. UBSan's instrumentation is most of a test file's
+  # compile time (stage_models_test.cpp: 13 s with both, 7 s with ASan alone), and the
+  # sanitizer build is most of CI's robustness step (docs/robustness.md, "CI time").
+  target_compile_options(hls4pc-tests PRIVATE -fno-sanitize=undefined)
+endif()
 catch_discover_tests(hls4pc-tests
   PROPERTIES ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1" TIMEOUT 600)
