@@ -9,13 +9,21 @@ pos-blocks, global max, classifier 256 -> 512 -> 256 -> 40. Batch-norm is folded
 weights, as in the deployed network (this only makes the baseline faster). 648.34 M MACs a
 frame, like the simulator's default model.
 
-Prints one line per thread count: "pytorch threads=T batch=B samples_per_s=S".
+Prints the BLAS torch runs on ("pytorch blas=KIND library=PATH"), then one line per thread
+count: "pytorch threads=T batch=B samples_per_s=S". KIND "reference" is the netlib BLAS of
+Debian's libblas3, about 25x slower than OpenBLAS: bench-throughput prints no ratio against
+it (docs/performance.md: install libopenblas0-pthread).
 Usage: bench/pytorch_pointmlp_lite.py [--threads 1,2] [--batch 16] [--seconds 3]
+Environment: HLS4PC_BENCH_MAPS=FILE reads the process's mapped libraries from FILE instead of
+/proc/self/maps (tests simulate a reference-BLAS torch with it).
 """
 import argparse
 import os
 import sys
 import time
+
+
+from blas_probe import blas_in_use  # bench/blas_probe.py, beside this script
 
 try:
     import torch
@@ -94,6 +102,11 @@ def main():
     net = PointMLPLite().eval()
     x = torch.rand(a.batch, POINTS, 3) * 2 - 1
     print("pytorch version=%s macs_per_frame=%d" % (torch.__version__, net.macs))
+    torch.zeros(2, 2) @ torch.zeros(2, 2)  # a GEMM, so that the BLAS is loaded and mapped
+    maps_file = os.environ.get("HLS4PC_BENCH_MAPS", "/proc/self/maps")
+    with open(maps_file) as f:
+        kind, path = blas_in_use(f.read())
+    print("pytorch blas=%s library=%s default_threads=%d" % (kind, path or "-", torch.get_num_threads()))
     for t in sorted({int(v) for v in a.threads.split(",") if v}):
         torch.set_num_threads(t)
         with torch.no_grad():

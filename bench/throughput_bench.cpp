@@ -215,6 +215,7 @@ int main(int argc, char** argv) {
     if (!torch) return 0;
     const std::string out = run_torch(src + "/bench/pytorch_pointmlp_lite.py", seconds, cores);
     double best = 0;
+    std::string blas;  // the BLAS torch runs on: "openblas", "reference", ... (blas_probe.py)
     std::istringstream lines(out);
     std::string line;
     while (std::getline(lines, line)) {
@@ -222,6 +223,7 @@ int main(int argc, char** argv) {
             std::printf("  PyTorch: python3-torch not installed, no ratio\n");
             return 0;
         }
+        if (line.rfind("pytorch blas=", 0) == 0) blas = line.substr(13, line.find(' ', 13) - 13);
         const auto k = line.find("samples_per_s=");
         if (line.rfind("pytorch threads=", 0) == 0 && k != std::string::npos) {
             best = std::max(best, std::atof(line.c_str() + k + 14));
@@ -230,7 +232,12 @@ int main(int argc, char** argv) {
             std::printf("  PyTorch: %s\n", line.c_str());
         }
     }
-    if (best > 0) {
+    if (best > 0 && (blas == "reference" || blas == "unknown" || blas.empty())) {
+        // A ratio against the netlib BLAS would be ~25x too good (issue 18): refuse it.
+        std::printf("  no ratio: PyTorch runs on the %s BLAS, not a fast one; install Debian's "
+                    "libopenblas0-pthread (docs/performance.md) and run again\n",
+                    blas.empty() ? "an unidentified" : blas.c_str());
+    } else if (best > 0) {
         std::printf("  ratio functional(%d threads) / PyTorch(best) = %.2f  (target >= 2)\n", cores, spsN / best);
         std::printf("  ratio functional(best of 1, %d threads) / PyTorch(best) = %.2f\n", cores,
                     std::max(sps1, spsN) / best);
