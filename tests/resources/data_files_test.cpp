@@ -135,6 +135,10 @@ TEST_CASE("resources: resource model errors name the file and the field", "[reso
     msg = model_error(replaced(text, "  ram_style: auto            # its arrays", "  ram_style: carry           # its arrays"));
     CHECK(msg.find("grouper.ram_style") != std::string::npos);
     CHECK(msg.find("block, distributed, auto") != std::string::npos);
+    // A band whose low end is above its high end.
+    msg = model_error(replaced(text, "  lut_low: 0.8", "  lut_low: 1.5"));
+    CHECK(msg.find("band.lut_low") != std::string::npos);
+    CHECK(msg.find("expected low <= high") != std::string::npos);
     // An unknown section.
     msg = model_error(text + "\nurs: {base_lut: 1}\n");
     CHECK(msg.find("'urs'") != std::string::npos);
