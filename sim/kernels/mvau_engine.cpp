@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <type_traits>
 
+#include "fixed/convert_bulk.hpp"
 #include "fixed/quantize.hpp"
 #include "kernels/arith_common.hpp"
 #include "kernels/mvau_core.hpp"
@@ -14,13 +15,9 @@ namespace hls4pc::kernels {
 
 namespace {
 
+using fx::lowest_unchanged;
 using fx::uwide_t;
 using fx::wide_t;
-
-// The lowest raw that fx::convert leaves alone (SAT_SYM excludes the most negative raw).
-wide_t lowest_unchanged(const fx::Format& f) {
-    return f.overflow == fx::Overflow::SAT_SYM && f.is_signed ? -(wide_t)f.max_raw() : (wide_t)f.min_raw();
-}
 
 // v * 2^shift exactly, when it lies in [lo, hi] (both inside int64); false otherwise
 // (including when it would not even fit 127 bits). shift >= 0.
@@ -49,30 +46,6 @@ std::string to_str(wide_t v) {
     if (neg) s.push_back('-');
     std::reverse(s.begin(), s.end());
     return s;
-}
-
-// fx::detail::quantize for a source in the integer type I (int32_t or int64_t) and
-// 0 <= drop <= bits(I) - 2 fractional bits dropped: the same rules, in I's arithmetic (no
-// overflow: |src >> drop| <= 2^(bits(I) - 2)). Callers hand every value that quantizes
-// outside the target format to fx::convert, or wrap it as fx::convert's WRAP does.
-template <fx::Quant Q, class I>
-inline I quantize_int(I src, int drop) {
-    using U = std::make_unsigned_t<I>;
-    if (drop == 0) return src;
-    const I floor_val = src >> drop;  // arithmetic shift: floor toward -inf
-    const U rem = (U)src & (U)((U(1) << drop) - 1);
-    const U half = U(1) << (drop - 1);
-    bool up = false;
-    switch (Q) {
-        case fx::Quant::TRN: up = false; break;
-        case fx::Quant::TRN_ZERO: up = src < 0 && rem != 0; break;
-        case fx::Quant::RND: up = rem >= half; break;
-        case fx::Quant::RND_ZERO: up = rem > half || (rem == half && src < 0); break;
-        case fx::Quant::RND_MIN_INF: up = rem > half; break;
-        case fx::Quant::RND_INF: up = rem > half || (rem == half && src >= 0); break;
-        case fx::Quant::RND_CONV: up = rem > half || (rem == half && (floor_val & 1) != 0); break;
-    }
-    return floor_val + (I)up;
 }
 
 constexpr wide_t kFloatExact = (wide_t)1 << 24;   // every integer of magnitude <= 2^24 is a float
@@ -284,96 +257,6 @@ void MvauEngine::check_input(const std::int64_t* in, std::size_t n) const {
         if (in[i] < lo || in[i] > hi) throw_bad_raw(in, i);
 }
 
-template <fx::Quant Q, bool Wrap, class I, class T>
-std::uint64_t MvauEngine::convert_outputs(const T* y, std::size_t pixels, std::int64_t* out) const {
-    using U = std::make_unsigned_t<I>;
-    constexpr int kBits = (int)sizeof(I) * 8;
-    const std::size_t C_out = (std::size_t)cfg_.out_channels;
-    const int acc_frac = cfg_.acc.frac_bits(), shift = acc_shift_, drop = acc_frac - cfg_.output.frac_bits();
-    const fx::Format& of = cfg_.output;
-    const std::int64_t* bias = bias_acc_.data();
-    std::uint64_t ovf = 0;
-    // The accumulator of (pixel p, channel o): exact and inside Acc's range, so inside I
-    // (the caller picks int32_t only when every raw of Acc and Out fits it).
-    auto acc_of = [&](std::size_t p, std::size_t o) {
-        return (I)((U)(I)y[p * C_out + o] << shift) + (I)bias[o];
-    };
-    if (drop < 0 || drop > kBits - 2) {  // unusual shapes: fx::convert as it is
-        for (std::size_t p = 0; p < pixels; ++p)
-            for (std::size_t o = 0; o < C_out; ++o)
-                out[p * C_out + o] = fx::convert((wide_t)acc_of(p, o), acc_frac, of, &ovf);
-        return ovf;
-    }
-    if (Wrap) {
-        // WRAP keeps the low W bits; that changes the value (an overflow) exactly when the
-        // quantized value is outside the format, as fx::convert counts. Branch-free, and
-        // only used (run_gemm) when W fits I: signed W <= bits(I), unsigned W < bits(I).
-        const int up = kBits - of.width;  // signed: sign-extend from bit W-1
-        const U mask = of.width >= kBits ? ~U(0) : (U)((U(1) << of.width) - 1);  // unsigned
-        std::uint64_t changed = 0;
-        for (std::size_t p = 0; p < pixels; ++p) {
-            std::int64_t* orow = out + p * C_out;
-            if (of.is_signed) {
-                for (std::size_t o = 0; o < C_out; ++o) {
-                    const I q = quantize_int<Q, I>(acc_of(p, o), drop);
-                    const I r = (I)((U)q << up) >> up;
-                    changed += r != q;
-                    orow[o] = r;
-                }
-            } else {
-                for (std::size_t o = 0; o < C_out; ++o) {
-                    const I q = quantize_int<Q, I>(acc_of(p, o), drop);
-                    const I r = (I)((U)q & mask);
-                    changed += r != q;
-                    orow[o] = r;
-                }
-            }
-        }
-        return changed;
-    }
-    // Saturating modes. fx::convert keeps a quantized value q inside [lo, hi] (lo the lowest
-    // raw it leaves alone) and otherwise counts an overflow and returns, for SAT, min_raw
-    // when the source is negative and max_raw otherwise; for SAT_SYM -max_raw / max_raw
-    // (0 / max_raw unsigned); for SAT_ZERO 0. A q below lo has a negative source and a q
-    // above hi a non-negative one (quantizing moves a value by less than one target step
-    // and lo <= 0 <= hi), so SAT and SAT_SYM are exactly clamp(q, lo, hi) — lo is min_raw
-    // for SAT, -max_raw (0 unsigned) for SAT_SYM — and SAT_ZERO is "in range ? q : 0";
-    // branch-free, an overflow wherever the result differs from q. WRAP_SM goes through
-    // fx::convert for the values out of range.
-    const I lo = (I)lowest_unchanged(of), hi = (I)of.max_raw();
-    if (of.overflow == fx::Overflow::SAT || of.overflow == fx::Overflow::SAT_SYM ||
-        of.overflow == fx::Overflow::SAT_ZERO) {
-        const bool zero = of.overflow == fx::Overflow::SAT_ZERO;
-        std::uint64_t changed = 0;
-        for (std::size_t p = 0; p < pixels; ++p) {
-            std::int64_t* orow = out + p * C_out;
-            if (zero) {
-                for (std::size_t o = 0; o < C_out; ++o) {
-                    const I q = quantize_int<Q, I>(acc_of(p, o), drop);
-                    const bool in = q >= lo && q <= hi;
-                    changed += !in;
-                    orow[o] = in ? q : 0;
-                }
-            } else {
-                for (std::size_t o = 0; o < C_out; ++o) {
-                    const I q = quantize_int<Q, I>(acc_of(p, o), drop);
-                    const I r = q < lo ? lo : (q > hi ? hi : q);
-                    changed += r != q;
-                    orow[o] = r;
-                }
-            }
-        }
-        return changed;
-    }
-    for (std::size_t p = 0; p < pixels; ++p)
-        for (std::size_t o = 0; o < C_out; ++o) {
-            const I acc = acc_of(p, o);
-            const I q = quantize_int<Q, I>(acc, drop);
-            out[p * C_out + o] = q >= lo && q <= hi ? q : fx::convert((wide_t)acc, acc_frac, of, &ovf);
-        }
-    return ovf;
-}
-
 template <class T>
 void MvauEngine::run_gemm(const std::int64_t* in, std::size_t pixels, std::int64_t* out, std::vector<T>& x,
                           std::vector<T>& y, const std::vector<T>& wt, MvauCounters& cnt) {
@@ -427,32 +310,22 @@ void MvauEngine::run_int8(const std::int64_t* in, std::size_t pixels, std::int64
 
 template <class T>
 void MvauEngine::finish_outputs(const T* y, std::size_t pixels, std::int64_t* out, MvauCounters& cnt) const {
-    // 32-bit arithmetic (twice the SIMD lanes) when Acc and Out fit it, else 64-bit.
-    const fx::Format& of = cfg_.output;
-    const bool wrap = of.overflow == fx::Overflow::WRAP;
-    auto fits32 = [](const fx::Format& f) { return f.is_signed ? f.width <= 32 : f.width < 32; };
-    const bool narrow = fits32(cfg_.acc) && fits32(of);
-    auto outputs = [&](auto quant) {
-        constexpr fx::Quant Q = decltype(quant)::value;
-        if (narrow)
-            return wrap ? convert_outputs<Q, true, std::int32_t>(y, pixels, out)
-                        : convert_outputs<Q, false, std::int32_t>(y, pixels, out);
-        // (Every format fits 64 bits: signed W <= 64, unsigned W <= 63.)
-        return wrap ? convert_outputs<Q, true, std::int64_t>(y, pixels, out)
-                    : convert_outputs<Q, false, std::int64_t>(y, pixels, out);
+    // The accumulator of (pixel p, channel o) is exact and inside Acc's range (constructor,
+    // check 4), so inside I: 32-bit arithmetic (twice the SIMD lanes) when Acc and Out fit
+    // it, else 64-bit (every format fits 64 bits: signed W <= 64, unsigned W <= 63).
+    const std::size_t C_out = (std::size_t)cfg_.out_channels;
+    const int shift = acc_shift_, acc_frac = cfg_.acc.frac_bits();
+    const std::int64_t* bias = bias_acc_.data();
+    auto outputs = [&](auto int_type) {
+        using I = decltype(int_type);
+        using U = std::make_unsigned_t<I>;
+        auto acc_of = [y, C_out, shift, bias](std::size_t p, std::size_t o) {
+            return (I)((U)(I)y[p * C_out + o] << shift) + (I)bias[o];
+        };
+        return fx::convert_rows<I>(pixels, C_out, acc_of, acc_frac, cfg_.output, out);
     };
-    using fx::Quant;
-    std::uint64_t out_ovf = 0;
-    switch (cfg_.output.quant) {
-        case Quant::TRN: out_ovf = outputs(std::integral_constant<Quant, Quant::TRN>{}); break;
-        case Quant::TRN_ZERO: out_ovf = outputs(std::integral_constant<Quant, Quant::TRN_ZERO>{}); break;
-        case Quant::RND: out_ovf = outputs(std::integral_constant<Quant, Quant::RND>{}); break;
-        case Quant::RND_ZERO: out_ovf = outputs(std::integral_constant<Quant, Quant::RND_ZERO>{}); break;
-        case Quant::RND_MIN_INF: out_ovf = outputs(std::integral_constant<Quant, Quant::RND_MIN_INF>{}); break;
-        case Quant::RND_INF: out_ovf = outputs(std::integral_constant<Quant, Quant::RND_INF>{}); break;
-        case Quant::RND_CONV: out_ovf = outputs(std::integral_constant<Quant, Quant::RND_CONV>{}); break;
-    }
-    cnt.output += out_ovf;
+    const bool narrow = fx::raws_fit_int32(cfg_.acc) && fx::raws_fit_int32(cfg_.output);
+    cnt.output += narrow ? outputs(std::int32_t{}) : outputs(std::int64_t{});
     cnt.bias += bias_overflows_per_pixel_ * pixels;
     // Mul and Acc overflows are provably 0 (constructor, checks 3 and 4).
 }

@@ -63,10 +63,6 @@ private:
     template <class T>
     void run_gemm(const std::int64_t* in, std::size_t pixels, std::int64_t* out, std::vector<T>& x,
                   std::vector<T>& y, const std::vector<T>& wt, MvauCounters& cnt);
-    // Q_Out(sum << acc_shift + Q_Acc(bias)) of the GEMM result y into out; returns the
-    // output overflows.
-    template <fx::Quant Q, bool Wrap, class I, class T>
-    std::uint64_t convert_outputs(const T* y, std::size_t pixels, std::int64_t* out) const;
     // Q_Out of the exact sums y (pixels x C_out) into out, with the output counters.
     template <class T>
     void finish_outputs(const T* y, std::size_t pixels, std::int64_t* out, MvauCounters& cnt) const;

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "fixed/quantize.hpp"
+#include "fixed/convert_bulk.hpp"
 
 namespace hls4pc::kernels {
 
@@ -27,7 +27,15 @@ void requant(const RequantConfig& cfg, const Frame& in, Frame& out, RequantCount
         if (&in != &out) std::copy(x, x + n, y);
         return;
     }
-    for (std::size_t i = 0; i < n; ++i) y[i] = fx::convert(x[i], cfg.input, cfg.output, &cnt.output);
+    // fx::convert's bits in 32-bit lanes when both formats' raws fit them (the default
+    // models' 32-bit accumulators), else 64-bit (fixed/convert_bulk.hpp).
+    const int frac = cfg.input.frac_bits();
+    if (fx::raws_fit_int32(cfg.input) && fx::raws_fit_int32(cfg.output))
+        cnt.output += fx::convert_rows<std::int32_t>(
+            1, n, [x](std::size_t, std::size_t i) { return (std::int32_t)x[i]; }, frac, cfg.output, y);
+    else
+        cnt.output += fx::convert_rows<std::int64_t>(
+            1, n, [x](std::size_t, std::size_t i) { return x[i]; }, frac, cfg.output, y);
 }
 
 Frame requant(const RequantConfig& cfg, const Frame& in, RequantCounters* counters) {
