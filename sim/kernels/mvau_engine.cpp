@@ -181,49 +181,76 @@ bool MvauEngine::plan_fast_path(const MvauWeights& w) {
     }
 
     // 5. The GEMM of the raw integers is exact when every partial sum is an integer the
-    // floating type holds exactly — or, for 8-bit raws on a CPU with AVX-512 VNNI, when the
-    // int8 kernel's int32 partial sums cannot overflow (kernels/mvau_int8.hpp: inputs as
+    // floating type holds exactly — or when an integer kernel's int32 partial sums cannot
+    // overflow: for 8-bit raws on a CPU with AVX-512 VNNI (kernels/mvau_int8.hpp: inputs as
     // bytes u = x + 128 (signed) or x (unsigned), in [0, 255]; |every partial sum of u*w|
     // <= 255 * sum_c |w[o][c]| < 2^31, and the bias correction 128 * sum_c w[o][c] is
-    // smaller still; so the int32 result is the exact sum of raw products, the same integer
-    // the float GEMM gives).
-    std::string kind;
-    const bool in8 = cfg_.input.width <= 8;  // signed raws in [-128, 127], unsigned in [0, 255]
-    wide_t u_abs_max = 0;
-    if (options_.int8_kernel && in8 && w_min >= -128 && w_max <= 127 && detail::int8_gemm_supported()) {
-        for (int o = 0; o < C_out; ++o) {  // |w| <= 128 here and C_in <= 2^31: no int64 overflow
+    // smaller still), or for int16 raws on a CPU with AVX2 (kernels/mvau_int16.hpp: |every
+    // partial sum, pair sums included| <= X * sum_c |w[o][c]| < 2^31, X the largest |raw|
+    // of Input). Either way the int32 result is the exact sum of raw products, the same
+    // integer the float GEMM gives. VNNI first (4 products an instruction and lane), then
+    // AVX2 (2), then float.
+    // The largest sum_c |w[o][c]| over o (|w| < 2^31 here and C_in <= 2^31: no int64 overflow).
+    auto max_abs_row = [&]() {
+        std::int64_t best = 0;
+        for (int o = 0; o < C_out; ++o) {
             std::int64_t a = 0;
             for (int c = 0; c < C_in; ++c) {
                 const std::int64_t v = m[(std::size_t)o * C_in + c];
-                a += 255 * (v < 0 ? -v : v);
+                a += v < 0 ? -v : v;
             }
-            u_abs_max = std::max(u_abs_max, (wide_t)a);
+            best = std::max(best, a);
+        }
+        return (wide_t)best;
+    };
+    std::string kind, bound;
+    const bool in8 = cfg_.input.width <= 8;  // signed raws in [-128, 127], unsigned in [0, 255]
+    const bool in16 = cfg_.input.is_signed ? cfg_.input.width <= 16 : cfg_.input.width <= 15;
+    const bool w16 = w_min >= -32768 && w_max <= 32767;
+    const wide_t x_abs = std::max(-x_lo, x_hi);
+    wide_t row_abs = -1;  // computed once, when an integer kernel is a candidate
+    if (options_.int8_kernel && in8 && w_min >= -128 && w_max <= 127 && detail::int8_gemm_supported()) {
+        row_abs = max_abs_row();
+        if (255 * row_abs < ((wide_t)1 << 31)) {
+            path_ = Path::Int8Gemm;
+            kind = "int8 (AVX-512 VNNI)";
+            bound = "8-bit raws, int32 partial sums <= " + to_str(255 * row_abs) + " < 2^31";
         }
     }
-    if (options_.int8_kernel && in8 && w_min >= -128 && w_max <= 127 && detail::int8_gemm_supported() &&
-        u_abs_max < ((wide_t)1 << 31)) {
-        path_ = Path::Int8Gemm;
-        kind = "int8 (AVX-512 VNNI)";
-    } else if (abs_max < kFloatExact) {
+    if (path_ != Path::Int8Gemm && options_.int16_kernel && in16 && w16 && detail::int16_gemm_supported()) {
+        if (row_abs < 0) row_abs = max_abs_row();
+        if (x_abs * row_abs < ((wide_t)1 << 31)) {
+            path_ = Path::Int16Gemm;
+            kind = "int16 (AVX2)";
+            bound = "int16 raws, int32 partial sums <= " + to_str(x_abs) + " * " + to_str(row_abs) + " = " +
+                    to_str(x_abs * row_abs) + " < 2^31";
+        }
+    }
+    const bool integer_kernel = path_ == Path::Int8Gemm || path_ == Path::Int16Gemm;
+    if (!integer_kernel && abs_max < kFloatExact) {
         path_ = Path::FloatGemm;
         kind = "float";
-    } else if (abs_max < kDoubleExact) {
+    } else if (!integer_kernel && abs_max < kDoubleExact) {
         path_ = Path::DoubleGemm;
         kind = "double";
-    } else {
+    } else if (!integer_kernel) {
         return fallback("partial sums up to " + to_str(abs_max) +
                         " raw products exceed the exact integers of a double (2^53)");
     }
     // With a non-zero weight check 4 bounds the shift by Acc's width - 2; with none every
     // sum is 0 and any shift would do.
     acc_shift_ = w_min == 0 && w_max == 0 ? 0 : acc_shift;
-    if (path_ == Path::Int8Gemm) {
-        int8_.pack(m.data(), C_in, C_out, cfg_.input.is_signed);
-        x_u8_.resize(int8_.x_stride());
+    if (integer_kernel) {
+        if (path_ == Path::Int8Gemm) {
+            int8_.pack(m.data(), C_in, C_out, cfg_.input.is_signed);
+            x_u8_.resize(int8_.x_stride());
+        } else {
+            int16_.pack(m.data(), C_in, C_out);
+            x_i16_.resize(int16_.x_stride());
+        }
         y_i32_.resize((std::size_t)C_out);
-        reason_ = "exact int8 GEMM (AVX-512 VNNI): Mul " + cfg_.mul.str() + " holds every product and Acc " +
-                  cfg_.acc.str() + " every partial sum exactly; 8-bit raws, int32 partial sums <= " +
-                  to_str(u_abs_max) + " < 2^31";
+        reason_ = "exact " + kind + " GEMM: Mul " + cfg_.mul.str() + " holds every product and Acc " +
+                  cfg_.acc.str() + " every partial sum exactly; " + bound;
         return true;
     }
     if (path_ == Path::FloatGemm) {
@@ -308,6 +335,28 @@ void MvauEngine::run_int8(const std::int64_t* in, std::size_t pixels, std::int64
     finish_outputs(y_i32_.data(), pixels, out, cnt);
 }
 
+void MvauEngine::run_int16(const std::int64_t* in, std::size_t pixels, std::int64_t* out, MvauCounters& cnt) {
+    const std::size_t C_in = (std::size_t)cfg_.in_channels, xs = int16_.x_stride();
+    const std::size_t n_in = pixels * C_in, n_out = pixels * (std::size_t)cfg_.out_channels;
+    if (x_i16_.size() < pixels * xs) x_i16_.resize(pixels * xs);
+    if (y_i32_.size() < n_out) y_i32_.resize(n_out);
+    const std::int64_t lo = cfg_.input.min_raw(), hi = cfg_.input.max_raw();
+    std::int64_t mn = lo, mx = hi;
+    for (std::size_t p = 0; p < pixels; ++p) {
+        const std::int64_t* x = in + p * C_in;
+        std::int16_t* v16 = x_i16_.data() + p * xs;
+        for (std::size_t c = 0; c < C_in; ++c) {
+            const std::int64_t v = x[c];
+            mn = v < mn ? v : mn;
+            mx = v > mx ? v : mx;
+            v16[c] = (std::int16_t)v;  // exact for every raw of Input (an int16 format)
+        }
+    }
+    if (mn < lo || mx > hi) check_input(in, n_in);  // throws with the first bad raw
+    int16_.run(x_i16_.data(), pixels, y_i32_.data());
+    finish_outputs(y_i32_.data(), pixels, out, cnt);
+}
+
 template <class T>
 void MvauEngine::finish_outputs(const T* y, std::size_t pixels, std::int64_t* out, MvauCounters& cnt) const {
     // The accumulator of (pixel p, channel o) is exact and inside Acc's range (constructor,
@@ -341,12 +390,16 @@ void MvauEngine::run(const std::int64_t* in, std::size_t pixels, Frame& out, Mva
                                   cfg_.variant == MvauVariant::Fc, out.data(), local);
             break;
         case Path::Int8Gemm:
+        case Path::Int16Gemm:
             if (pixels == 0) {
                 out.clear();
                 break;
             }
             out.resize(n_out);
-            run_int8(in, pixels, out.data(), local);
+            if (path_ == Path::Int8Gemm)
+                run_int8(in, pixels, out.data(), local);
+            else
+                run_int16(in, pixels, out.data(), local);
             break;
         case Path::FloatGemm:
         case Path::DoubleGemm:

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "kernels/mvau.hpp"
+#include "kernels/mvau_int16.hpp"
 #include "kernels/mvau_int8.hpp"
 
 namespace hls4pc::kernels {
@@ -32,10 +33,14 @@ public:
         DoubleGemm,  // exact double GEMM: every partial sum < 2^53 raw products
         Int8Gemm,    // exact int8 GEMM (AVX-512 VNNI, when the CPU has it): 8-bit raws,
                      // int32 partial sums provably below 2^31 (kernels/mvau_int8.hpp)
+        Int16Gemm,   // exact int16 GEMM (AVX2 vpmaddwd, when the CPU has it): raws that are
+                     // int16s, int32 partial sums provably below 2^31 (kernels/mvau_int16.hpp)
     };
     struct Options {
         // false: never the int8 kernel (tests of the float/double selection on any CPU).
         bool int8_kernel = true;
+        // false: never the int16 kernel (with int8_kernel false too: the float/double paths).
+        bool int16_kernel = true;
     };
 
     // Throws InputError exactly as mvau_layer would for an invalid cfg or weights.
@@ -67,6 +72,7 @@ private:
     template <class T>
     void finish_outputs(const T* y, std::size_t pixels, std::int64_t* out, MvauCounters& cnt) const;
     void run_int8(const std::int64_t* in, std::size_t pixels, std::int64_t* out, MvauCounters& cnt);
+    void run_int16(const std::int64_t* in, std::size_t pixels, std::int64_t* out, MvauCounters& cnt);
     void check_input(const std::int64_t* in, std::size_t n) const;
     [[noreturn]] void throw_bad_raw(const std::int64_t* in, std::size_t i) const;
 
@@ -94,6 +100,9 @@ private:
     detail::Int8Gemm int8_;
     std::vector<std::uint8_t> x_u8_;
     std::vector<std::int32_t> y_i32_;
+    // Int16 path: the packed weights and the inputs as int16s (scratch; the sums in y_i32_).
+    detail::Int16Gemm int16_;
+    std::vector<std::int16_t> x_i16_;
 };
 
 }  // namespace hls4pc::kernels

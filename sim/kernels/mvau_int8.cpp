@@ -5,13 +5,11 @@
 #include <algorithm>
 #include <cstring>
 
+#include "util/cpu_isa.hpp"
+
 namespace hls4pc::kernels::detail {
 
-bool int8_gemm_supported() {
-    static const bool ok = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-                           __builtin_cpu_supports("avx512vnni");
-    return ok;
-}
+bool int8_gemm_supported() { return util::isa_usable(util::CpuIsa::Avx512Vnni); }
 
 void Int8Gemm::pack(const std::int64_t* m, int cin, int cout, bool signed_input) {
     c_in = cin;

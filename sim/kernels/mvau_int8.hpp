@@ -17,7 +17,8 @@
 
 namespace hls4pc::kernels::detail {
 
-// True when this CPU runs the kernel (AVX-512 F, BW and VNNI).
+// True when this CPU runs the kernel (AVX-512 F, BW and VNNI) and HLS4PC_MAX_CPU_ISA allows
+// it (util/cpu_isa.hpp).
 bool int8_gemm_supported();
 
 struct Int8Gemm {

@@ -14,9 +14,10 @@
 using namespace hls4pc;
 using namespace hls4pc::kernels;
 
-// These tests pin the float/double GEMM selection and its bounds; the int8 kernel, which
-// the engine prefers on CPUs with AVX-512 VNNI, has its own (tests/kernels/mvau_int8_test.cpp).
-static const MvauEngine::Options kFloatPaths{false};
+// These tests pin the float/double GEMM selection and its bounds; the integer kernels, which
+// the engine prefers where the CPU has them, have their own (tests/kernels/mvau_int8_test.cpp,
+// mvau_int16_test.cpp).
+static const MvauEngine::Options kFloatPaths{false, false};
 using arith_test::uniform;
 using Path = MvauEngine::Path;
 

@@ -94,7 +94,8 @@ TEST_CASE("mvau int8: the selector refuses the int8 kernel one channel past the 
     // Inputs 127 (byte u = 255) and weights -128: every partial sum of u*w is -32640 * c, and
     // 32640 * 65793 = 2^31 - 128 while 32640 * 65794 = 2^31 + 32512. The Acc (WRAP, 40 bits)
     // holds every partial sum of raw products (-16256 * C_in), so only the kernel's own bound
-    // decides; past it the double GEMM takes over (the sums exceed 2^24). Same bits either way.
+    // decides; past it the int16 kernel (AVX2) or else the double GEMM takes over (the sums
+    // exceed 2^24). Same bits either way.
     for (int cin : {65793, 65794}) {
         MvauConfig c = MvauConfig::fc(cin, 1, 1, 1);
         c.input = library_format(8, 1);
@@ -106,17 +107,19 @@ TEST_CASE("mvau int8: the selector refuses the int8 kernel one channel past the 
         const std::vector<std::int64_t> m((std::size_t)cin, -128), b{5};
         Path p = Path::Reference;
         CHECK(compare(c, m, b, Frame((std::size_t)2 * cin, 127), MvauEngine::Options{}, &p).empty());
-        CHECK(p == (cin == 65793 ? Path::Int8Gemm : Path::DoubleGemm));
+        const Path past = detail::int16_gemm_supported() ? Path::Int16Gemm : Path::DoubleGemm;
+        CHECK(p == (cin == 65793 ? Path::Int8Gemm : past));
     }
 }
 
 TEST_CASE("mvau int8: the float GEMM stops exactly where partial sums reach 2^24, golden bits on both sides",
           "[kernels][mvau][int8]") {
     // Inputs and weights -128: products of 2^14 raw units, partial sums up to C_in * 2^14:
-    // C_in 1023 stays below 2^24 (float), 1024 reaches it (double). The int8 kernel is off
-    // here to pin the float selector on any CPU.
+    // C_in 1023 stays below 2^24 (float), 1024 reaches it (double). The integer kernels are
+    // off here to pin the float selector on any CPU.
     MvauEngine::Options no_int8;
     no_int8.int8_kernel = false;
+    no_int8.int16_kernel = false;
     for (int cin : {1023, 1024}) {
         MvauConfig c = MvauConfig::conv(cin, 3, 1, 1);
         c.input = library_format(8, 1);
