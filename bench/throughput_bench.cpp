@@ -3,8 +3,9 @@
 // weights trained on data/procedural40 and its test clouds) in samples/s on 1 thread and on
 // all cores; the timed SystemC frame; `estimate` configs/s; the peak memory a frame; and,
 // when python3-torch is installed, PyTorch float32 inference of the same topology
-// (bench/pytorch_pointmlp_lite.py, plain PyTorch, random weights) with the ratio
-// functional(all threads) / PyTorch(best of its thread counts).
+// (bench/pytorch_pointmlp_lite.py, plain PyTorch, random weights; the network as written,
+// Conv1d + BatchNorm1d, and with batch-norm folded into Linear layers) with the ratio
+// functional(all threads) / PyTorch(best of its forms and thread counts).
 //
 // Run: bench/run throughput (or build/bench/bench-throughput [--seconds S] [--no-torch]
 // [--profile-functional N]).
@@ -215,9 +216,17 @@ int main(int argc, char** argv) {
     if (!torch) return 0;
     const std::string out = run_torch(src + "/bench/pytorch_pointmlp_lite.py", seconds, cores);
     double best = 0;
+    std::string best_pair;  // "form=F threads=T" of the fastest measurement, for the ratio lines
     std::string blas;  // the BLAS torch runs on: "openblas", "reference", ... (blas_probe.py)
     std::istringstream lines(out);
     std::string line;
+    // The value of key=VALUE in a torch line ("" without it).
+    const auto field = [](const std::string& l, const std::string& key) {
+        const auto at = l.find(" " + key + "=");
+        if (at == std::string::npos) return std::string();
+        const auto from = at + key.size() + 2;
+        return l.substr(from, l.find(' ', from) - from);
+    };
     while (std::getline(lines, line)) {
         if (line.find("not-installed") != std::string::npos) {
             std::printf("  PyTorch: python3-torch not installed, no ratio\n");
@@ -225,9 +234,17 @@ int main(int argc, char** argv) {
         }
         if (line.rfind("pytorch blas=", 0) == 0) blas = line.substr(13, line.find(' ', 13) - 13);
         const auto k = line.find("samples_per_s=");
-        if (line.rfind("pytorch threads=", 0) == 0 && k != std::string::npos) {
-            best = std::max(best, std::atof(line.c_str() + k + 14));
+        if (line.rfind("pytorch form=", 0) == 0 && k != std::string::npos) {
+            // Every form and thread count is a baseline a user could pick: the ratio takes the
+            // fastest, whichever it is.
+            const double sps = std::atof(line.c_str() + k + 14);
+            if (sps > best) {
+                best = sps;
+                best_pair = "form=" + field(line, "form") + " threads=" + field(line, "threads");
+            }
             std::printf("  PyTorch float32: %s\n", line.substr(8).c_str());
+        } else if (line.rfind("pytorch best ", 0) == 0) {
+            std::printf("  PyTorch float32 best: %s\n", line.substr(13).c_str());
         } else if (!line.empty()) {
             std::printf("  PyTorch: %s\n", line.c_str());
         }
@@ -238,9 +255,10 @@ int main(int argc, char** argv) {
                     "libopenblas0-pthread (docs/performance.md) and run again\n",
                     blas.empty() ? "an unidentified" : blas.c_str());
     } else if (best > 0) {
-        std::printf("  ratio functional(%d threads) / PyTorch(best) = %.2f  (target >= 2)\n", cores, spsN / best);
-        std::printf("  ratio functional(best of 1, %d threads) / PyTorch(best) = %.2f\n", cores,
-                    std::max(sps1, spsN) / best);
+        std::printf("  ratio functional(%d threads) / PyTorch(best: %s) = %.2f  (target >= 2)\n", cores,
+                    best_pair.c_str(), spsN / best);
+        std::printf("  ratio functional(best of 1, %d threads) / PyTorch(best: %s) = %.2f\n", cores,
+                    best_pair.c_str(), std::max(sps1, spsN) / best);
     }
     return 0;
 }
