@@ -34,6 +34,7 @@
 #include "systemc/fifo_sizing.hpp"
 #include "systemc/pipeline_sim.hpp"
 #include "timing/estimate.hpp"
+#include "util/cpu_isa.hpp"
 
 extern "C" int sc_main(int, char**) { return 0; }
 
@@ -164,12 +165,13 @@ int main(int argc, char** argv) {
     std::printf("default model: %s on %s, %zu stages, %.2f M MAC/frame, weights %s\n", model.name.c_str(),
                 hw.name.c_str(), g.stages.size(), g.macs_per_frame() / 1e6, g.weights_source.c_str());
     {
-        std::size_t by_path[4] = {0, 0, 0, 0};
+        std::size_t by_path[5] = {0, 0, 0, 0, 0};
         for (const auto& s : g.stages)
             if (const auto* c = std::get_if<kernels::MvauConfig>(&s.config))
                 ++by_path[(int)kernels::MvauEngine(*c, *s.weights).path()];
-        std::printf("  MVAU methods: %zu reference loop, %zu float GEMM, %zu double GEMM, %zu int8 VNNI GEMM\n", by_path[0], by_path[1],
-                    by_path[2], by_path[3]);
+        std::printf("  %s\n", util::cpu_summary().c_str());
+        std::printf("  MVAU methods: %zu reference loop, %zu float GEMM, %zu double GEMM, %zu int8 VNNI GEMM, %zu int16 AVX2 GEMM\n",
+                    by_path[0], by_path[1], by_path[2], by_path[3], by_path[4]);
     }
 
     // Peak memory of one frame: the RSS high-water mark while a warm pipeline runs a frame,
@@ -203,6 +205,21 @@ int main(int argc, char** argv) {
         cpf = r.end_cycle;
         if (!r.completed) std::printf("SYSTEMC NOT COMPLETED: %s\n", r.diagnosis.c_str());
     }
+    // The same with 4 frames in one simulation: the cost of a frame once the simulation is
+    // built (modules, FIFOs, kernels) and the pipeline overlaps frames, as in a long run.
+    double t_sc4 = 1e30;
+    {
+        std::vector<kernels::Frame> four(clouds.begin(), clouds.begin() + 4);
+        for (int i = 0; i < 2; ++i) {
+            systemc::SimOptions o;
+            o.frames = 4;
+            o.clouds = &four;
+            const double t0 = now_s();
+            const auto r = systemc::simulate(g, depths, o);
+            t_sc4 = std::min(t_sc4, now_s() - t0);
+            if (!r.completed) std::printf("SYSTEMC NOT COMPLETED: %s\n", r.diagnosis.c_str());
+        }
+    }
     const double est = rate(std::min(seconds, 1.0), 1, [&] { (void)timing::estimate(g); });
 
     std::printf("  functional bit-exact, 1 thread        %8.1f samples/s  (%.1f ms a frame, %.1f GMAC/s)\n", sps1,
@@ -210,6 +227,9 @@ int main(int argc, char** argv) {
     std::printf("  functional bit-exact, %d threads       %8.1f samples/s\n", cores, spsN);
     std::printf("  SystemC timed + bit-exact, 1 frame    %8.3f s a frame  (%.1f frames/s, %llu cycles)\n", t_sc,
                 1 / t_sc, (unsigned long long)cpf);
+    std::printf("  SystemC timed + bit-exact, 4 frames   %8.3f s a frame  (one simulation; %.3f s a frame after the\n"
+                "                                                          first: the simulation's set-up is %.3f s)\n",
+                t_sc4 / 4, (t_sc4 - t_sc) / 3, std::max(0.0, t_sc - (t_sc4 - t_sc) / 3));
     std::printf("  estimate                              %8.0f configs/s\n", est);
     if (peak_kib >= 0) std::printf("  peak memory of a frame (functional)   %8.1f MiB over the loaded pipeline\n", peak_kib / 1024.0);
 

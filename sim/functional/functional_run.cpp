@@ -9,8 +9,35 @@
 
 namespace hls4pc::functional {
 
-FunctionalPipeline::FunctionalPipeline(const graph::Graph& g) : g_(g) {
+FunctionalPipeline::FunctionalPipeline(const graph::Graph& g, bool fuse) : g_(g) {
     for (const auto& s : g.stages) kernels_.push_back(make_stage_kernel(s));
+    fused_.resize(g.stages.size());
+    if (fuse)
+        for (std::size_t i = 0; i < g.stages.size(); ++i)
+            if ((fused_[i] = FusedMvau::at(g, i))) {
+                ++fused_count_;
+                i += fused_[i]->stages() - 1;
+            }
+}
+
+Frame FunctionalPipeline::take_buffer(int channel) {
+    if (pool_.empty()) return Frame();
+    // Best fit by size: the smallest buffer already holding the values this output will have
+    // (a resize to a smaller size writes nothing), else the largest one.
+    const std::size_t need =
+        channel >= 0
+            ? (std::size_t)(g_.channels[channel].tokens_per_frame * (std::uint64_t)g_.channels[channel].values_per_token)
+            : 0;
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < pool_.size(); ++k) {
+        const std::size_t a = pool_[k].size(), b = pool_[best].size();
+        if (b >= need ? (a >= need && a < b) : a > b) best = k;
+    }
+    Frame f;
+    f.swap(pool_[best]);
+    pool_[best].swap(pool_.back());
+    pool_.pop_back();
+    return f;
 }
 
 FrameResult FunctionalPipeline::run_frame(const Frame& points, std::vector<Frame>* streams) {
@@ -34,24 +61,20 @@ FrameResult FunctionalPipeline::run_frame(const Frame& points, std::vector<Frame
     r.counters.resize(g_.stages.size());
     for (std::size_t i = 0; i < g_.stages.size(); ++i) {
         const auto& s = g_.stages[i];
-        std::array<Frame, 2> out;
-        for (std::size_t p = 0; p < s.outputs.size() && p < 2; ++p) {
-            if (pool_.empty()) break;
-            // Best fit by size: the smallest buffer already holding the values this output
-            // will have (a resize to a smaller size writes nothing), else the largest one.
-            const int c = s.outputs[p];
-            const std::size_t need =
-                c >= 0 ? (std::size_t)(g_.channels[c].tokens_per_frame * (std::uint64_t)g_.channels[c].values_per_token)
-                       : 0;
-            std::size_t best = 0;
-            for (std::size_t k = 1; k < pool_.size(); ++k) {
-                const std::size_t a = pool_[k].size(), b = pool_[best].size();
-                if (b >= need ? (a >= need && a < b) : a > b) best = k;
-            }
-            out[p].swap(pool_[best]);
-            pool_[best].swap(pool_.back());
-            pool_.pop_back();
+        if (!streams && fused_[i]) {  // MVAU + requant (+ ReLU) in one pass; inputs consumed
+            FusedMvau& f = *fused_[i];
+            Frame out = take_buffer(f.output_channel());
+            Frame& in = values[s.inputs[0]];
+            f.run(in, out, &r.counters[i]);
+            if (in.capacity()) pool_.push_back(std::move(in));
+            in = Frame();
+            values[f.output_channel()].swap(out);
+            if (out.capacity()) pool_.push_back(std::move(out));
+            i += f.stages() - 1;
+            continue;
         }
+        std::array<Frame, 2> out;
+        for (std::size_t p = 0; p < s.outputs.size() && p < 2; ++p) out[p] = take_buffer(s.outputs[p]);
         // Without `streams`, a stage's inputs are read by nobody after it (one consumer a
         // channel; the scores are kept for the result): it may consume them.
         bool owned = !streams;

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
+#include "functional/fused_mvau.hpp"
 #include "functional/stage_kernel.hpp"
 #include "graph/graph.hpp"
 
@@ -24,14 +26,22 @@ struct FrameResult {
 
 class FunctionalPipeline {
 public:
-    explicit FunctionalPipeline(const graph::Graph& g);
+    // fuse: run each MVAU with the requant (and ReLU) after it in one pass where that gives
+    // the same bits (functional/fused_mvau.hpp); frames asked for their streams never fuse.
+    explicit FunctionalPipeline(const graph::Graph& g, bool fuse = true);
     // points: N x 3 raws of the point format. `streams`, when given, receives every
     // channel's values of this frame (index = channel id; for dumps).
     FrameResult run_frame(const Frame& points, std::vector<Frame>* streams = nullptr);
 
+    std::size_t fused_chains() const { return fused_count_; }
+
 private:
+    Frame take_buffer(int channel);  // a pooled buffer for `channel`'s values, or an empty one
+
     const graph::Graph& g_;
     std::vector<std::unique_ptr<StageKernel>> kernels_;
+    std::vector<std::optional<FusedMvau>> fused_;  // by first stage index
+    std::size_t fused_count_ = 0;
     std::vector<Frame> values_;  // the streams of the frame being run, by channel id
     std::vector<Frame> pool_;    // spare buffers (capacity kept), reused by later stages
 };

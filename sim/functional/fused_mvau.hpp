@@ -1,0 +1,44 @@
+// The functional path's fusion of an MVAU with the requant (and ReLU) stages that follow it:
+// one MVAU engine pass writes the requantized (and rectified) values, instead of three
+// kernels each reading and writing the frame. Only where the bits are provably those of the
+// three stages run one by one:
+//  - the MVAU's output format holds its accumulator exactly (holds_exactly(Output, Acc):
+//    Q_Output is the identity, never counts), as the requant glue builds it (issue 16), and
+//    the requant's input format is that output format; then Q_Req(Q_Output(acc)) =
+//    Q_Req(acc), which is what an engine with Output := the requant's output computes;
+//  - the ReLU (optional) converts nothing (holds_exactly(ReLU out, ReLU in), its input the
+//    requant's output): it is max(x, 0) and counts nothing.
+// The counters are given back to the stages they belong to: the MVAU its mul/acc/bias (and
+// output = 0), the requant the output overflows, the ReLU 0. The SystemC modules and runs
+// that keep every stream (dumps) use the stages one by one.
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "functional/stage_kernel.hpp"
+#include "graph/graph.hpp"
+#include "kernels/mvau_engine.hpp"
+
+namespace hls4pc::functional {
+
+class FusedMvau {
+public:
+    // The chain starting at stage `first` of g (an MVAU, then its requant, then maybe its
+    // ReLU), or nothing when the stages there do not fuse exactly.
+    static std::optional<FusedMvau> at(const graph::Graph& g, std::size_t first);
+
+    std::size_t stages() const { return relu_ ? 3 : 2; }  // graph stages it stands for
+    int output_channel() const { return output_channel_; }
+    // in: the MVAU's input; out: the last fused stage's output; counters[k] for stage first+k.
+    void run(const Frame& in, Frame& out, StageCounters* counters);
+
+private:
+    FusedMvau(const kernels::MvauConfig& cfg, const kernels::MvauWeights& w, bool relu, int output_channel)
+        : engine_(cfg, w), relu_(relu), output_channel_(output_channel) {}
+    kernels::MvauEngine engine_;
+    bool relu_;
+    int output_channel_;
+};
+
+}  // namespace hls4pc::functional
