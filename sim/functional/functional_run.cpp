@@ -10,7 +10,9 @@
 namespace hls4pc::functional {
 
 FunctionalPipeline::FunctionalPipeline(const graph::Graph& g, bool fuse) : g_(g) {
-    for (const auto& s : g.stages) kernels_.push_back(make_stage_kernel(s));
+    // The kernels of fused stages are made only when a frame runs them one by one (streams
+    // asked for): an MVAU engine's planning is a good part of a run's start.
+    kernels_.resize(g.stages.size());
     fused_.resize(g.stages.size());
     if (fuse)
         for (std::size_t i = 0; i < g.stages.size(); ++i)
@@ -18,6 +20,11 @@ FunctionalPipeline::FunctionalPipeline(const graph::Graph& g, bool fuse) : g_(g)
                 ++fused_count_;
                 i += fused_[i]->stages() - 1;
             }
+}
+
+StageKernel& FunctionalPipeline::kernel(std::size_t i) {
+    if (!kernels_[i]) kernels_[i] = make_stage_kernel(g_.stages[i]);
+    return *kernels_[i];
 }
 
 Frame FunctionalPipeline::take_buffer(int channel) {
@@ -82,16 +89,16 @@ FrameResult FunctionalPipeline::run_frame(const Frame& points, std::vector<Frame
         if (owned) {
             std::array<Frame, 2> in;
             for (std::size_t p = 0; p < s.inputs.size(); ++p) in[p].swap(values[s.inputs[p]]);
-            kernels_[i]->run_owned(in, out, r.counters[i]);
+            kernel(i).run_owned(in, out, r.counters[i]);
             for (auto& f : in)
                 if (f.capacity()) pool_.push_back(std::move(f));
         } else {
             std::array<const Frame*, 2> in{nullptr, nullptr};
             for (std::size_t p = 0; p < s.inputs.size(); ++p) in[p] = &values[s.inputs[p]];
-            kernels_[i]->run(in, out, r.counters[i]);
+            kernel(i).run(in, out, r.counters[i]);
         }
         Grouping gr;
-        if (kernels_[i]->last_grouping(gr.sampled, gr.neighbours)) r.grouping.push_back(std::move(gr));
+        if (kernel(i).last_grouping(gr.sampled, gr.neighbours)) r.grouping.push_back(std::move(gr));
         for (std::size_t p = 0; p < s.outputs.size(); ++p) {
             if (s.outputs[p] >= 0) values[s.outputs[p]].swap(out[p]);
             // A discarded output, or the channel's old buffer. Pooled buffers keep their size

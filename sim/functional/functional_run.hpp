@@ -37,6 +37,7 @@ public:
 
 private:
     Frame take_buffer(int channel);  // a pooled buffer for `channel`'s values, or an empty one
+    StageKernel& kernel(std::size_t stage);  // made on first use
 
     const graph::Graph& g_;
     std::vector<std::unique_ptr<StageKernel>> kernels_;

@@ -65,12 +65,15 @@ bool has_float_weights(const io::WeightsFile& w) {
     return !w.layers.empty();
 }
 
-// The float weights the reference runs: the file's float originals, else the graph's own
-// weights dequantized.
-io::WeightsFile reference_weights(const Pipeline& p, const graph::Graph* g) {
+// The float weights the reference runs: the file's float originals (not copied: a copy of
+// the default weights costs 40 ms of a run's start), else the graph's own weights
+// dequantized, kept in *made.
+const io::WeightsFile& reference_weights(const Pipeline& p, const graph::Graph* g,
+                                         std::optional<io::WeightsFile>& made) {
     if (p.weights && has_float_weights(*p.weights)) return *p.weights;
     if (!g) throw InputError("--float needs a weights file with float weights (weight_float)");
-    return accuracy::dequantized_weights(*g);
+    made = accuracy::dequantized_weights(*g);
+    return *made;
 }
 
 // The first clouds, which calibrate a re-quantization.
@@ -79,7 +82,8 @@ std::vector<std::vector<float>> calibration_clouds(const accuracy::LabelledCloud
 }
 
 FloatReferenceRun run_float_only(const RunOptions& o, const Pipeline& p, const accuracy::LabelledClouds& d) {
-    const io::WeightsFile w = reference_weights(p, nullptr);
+    std::optional<io::WeightsFile> made;
+    const io::WeightsFile& w = reference_weights(p, nullptr, made);
     reference::FloatOptions fo;
     fo.lfsr = p.hw.lfsr;
     const reference::FloatModel fm(p.model, w, fo);
@@ -226,7 +230,8 @@ RunResult run_session(RunOptions o) {
     // Accuracy: every cloud through the functional path, the float reference beside it.
     const bool accuracy_run = !o.data.empty();
     if (accuracy_run) {
-        const io::WeightsFile floats = requantized ? *requantized : reference_weights(p, &g);
+        std::optional<io::WeightsFile> made;
+        const io::WeightsFile& floats = requantized ? *requantized : reference_weights(p, &g, made);
         accuracy::EvaluationOptions eo;
         eo.threads = o.threads;
         // --functional is the fast bit-exact path: the float reference (as costly as the
