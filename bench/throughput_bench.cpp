@@ -79,6 +79,10 @@ bool reset_peak_rss() {
 
 std::string run_torch(const std::string& script, double seconds, int threads) {
     std::ostringstream cmd;
+    // With the simulator capped to AVX2 (HLS4PC_MAX_CPU_ISA=avx2, an AVX2-only CPU's path),
+    // torch is capped alike (oneDNN and OpenBLAS), so that the ratio compares like with like.
+    const char* cap = std::getenv("HLS4PC_MAX_CPU_ISA");
+    if (cap && std::string(cap) == "avx2") cmd << "ONEDNN_MAX_CPU_ISA=AVX2 DNNL_MAX_CPU_ISA=AVX2 OPENBLAS_CORETYPE=Haswell ";
     cmd << "GLIBC_TUNABLES=glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=68719476736 /usr/bin/python3 "
         << script << " --threads 1," << threads << " --seconds " << seconds << " 2>&1";
     std::string out;
@@ -275,7 +279,7 @@ int main(int argc, char** argv) {
                     "libopenblas0-pthread (docs/performance.md) and run again\n",
                     blas.empty() ? "an unidentified" : blas.c_str());
     } else if (best > 0) {
-        std::printf("  ratio functional(%d threads) / PyTorch(best: %s) = %.2f  (target >= 2)\n", cores,
+        std::printf("  ratio functional(%d threads) / PyTorch(best: %s) = %.2f  (target >= 3)\n", cores,
                     best_pair.c_str(), spsN / best);
         std::printf("  ratio functional(best of 1, %d threads) / PyTorch(best: %s) = %.2f\n", cores,
                     best_pair.c_str(), std::max(sps1, spsN) / best);
