@@ -312,48 +312,28 @@ void MvauEngine::run_gemm(const std::int64_t* in, std::size_t pixels, std::int64
     finish_outputs(y.data(), pixels, out, cnt);
 }
 
-void MvauEngine::run_int8(const std::int64_t* in, std::size_t pixels, std::int64_t* out, MvauCounters& cnt) {
-    const std::size_t C_in = (std::size_t)cfg_.in_channels, xs = int8_.x_stride();
+template <class T, class Kernel>
+void MvauEngine::run_integer(const Kernel& k, std::vector<T>& x, std::int64_t offset, const std::int64_t* in,
+                             std::size_t pixels, std::int64_t* out, MvauCounters& cnt) {
+    const std::size_t C_in = (std::size_t)cfg_.in_channels, xs = k.x_stride();
     const std::size_t n_in = pixels * C_in, n_out = pixels * (std::size_t)cfg_.out_channels;
-    if (x_u8_.size() < pixels * xs) x_u8_.resize(pixels * xs);
-    if (y_i32_.size() < n_out) y_i32_.resize(n_out);
-    const std::int64_t lo = cfg_.input.min_raw(), hi = cfg_.input.max_raw();
-    const std::int64_t bias = int8_.x_bias;
-    std::int64_t mn = lo, mx = hi;
-    for (std::size_t p = 0; p < pixels; ++p) {
-        const std::int64_t* x = in + p * C_in;
-        std::uint8_t* u = x_u8_.data() + p * xs;
-        for (std::size_t c = 0; c < C_in; ++c) {
-            const std::int64_t v = x[c];
-            mn = v < mn ? v : mn;
-            mx = v > mx ? v : mx;
-            u[c] = (std::uint8_t)(v + bias);  // in [0, 255] for every raw of Input
-        }
-    }
-    if (mn < lo || mx > hi) check_input(in, n_in);  // throws with the first bad raw
-    int8_.run(x_u8_.data(), pixels, y_i32_.data());
-    finish_outputs(y_i32_.data(), pixels, out, cnt);
-}
-
-void MvauEngine::run_int16(const std::int64_t* in, std::size_t pixels, std::int64_t* out, MvauCounters& cnt) {
-    const std::size_t C_in = (std::size_t)cfg_.in_channels, xs = int16_.x_stride();
-    const std::size_t n_in = pixels * C_in, n_out = pixels * (std::size_t)cfg_.out_channels;
-    if (x_i16_.size() < pixels * xs) x_i16_.resize(pixels * xs);
+    if (x.size() < pixels * xs) x.resize(pixels * xs);
     if (y_i32_.size() < n_out) y_i32_.resize(n_out);
     const std::int64_t lo = cfg_.input.min_raw(), hi = cfg_.input.max_raw();
     std::int64_t mn = lo, mx = hi;
     for (std::size_t p = 0; p < pixels; ++p) {
-        const std::int64_t* x = in + p * C_in;
-        std::int16_t* v16 = x_i16_.data() + p * xs;
+        const std::int64_t* xp = in + p * C_in;
+        T* t = x.data() + p * xs;
         for (std::size_t c = 0; c < C_in; ++c) {
-            const std::int64_t v = x[c];
+            const std::int64_t v = xp[c];
             mn = v < mn ? v : mn;
             mx = v > mx ? v : mx;
-            v16[c] = (std::int16_t)v;  // exact for every raw of Input (an int16 format)
+            // Exact for every raw of Input: bytes x + 128 or x (int8 kernel), int16s (int16).
+            t[c] = (T)(v + offset);
         }
     }
     if (mn < lo || mx > hi) check_input(in, n_in);  // throws with the first bad raw
-    int16_.run(x_i16_.data(), pixels, y_i32_.data());
+    k.run(x.data(), pixels, y_i32_.data());
     finish_outputs(y_i32_.data(), pixels, out, cnt);
 }
 
@@ -397,9 +377,9 @@ void MvauEngine::run(const std::int64_t* in, std::size_t pixels, Frame& out, Mva
             }
             out.resize(n_out);
             if (path_ == Path::Int8Gemm)
-                run_int8(in, pixels, out.data(), local);
+                run_integer(int8_, x_u8_, int8_.x_bias, in, pixels, out.data(), local);
             else
-                run_int16(in, pixels, out.data(), local);
+                run_integer(int16_, x_i16_, 0, in, pixels, out.data(), local);
             break;
         case Path::FloatGemm:
         case Path::DoubleGemm:

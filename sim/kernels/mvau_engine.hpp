@@ -71,8 +71,11 @@ private:
     // Q_Out of the exact sums y (pixels x C_out) into out, with the output counters.
     template <class T>
     void finish_outputs(const T* y, std::size_t pixels, std::int64_t* out, MvauCounters& cnt) const;
-    void run_int8(const std::int64_t* in, std::size_t pixels, std::int64_t* out, MvauCounters& cnt);
-    void run_int16(const std::int64_t* in, std::size_t pixels, std::int64_t* out, MvauCounters& cnt);
+    // An integer kernel k (Int8Gemm, Int16Gemm): the inputs plus `offset` into x as T, the
+    // int32 sums into y_i32_, then Q_Out.
+    template <class T, class Kernel>
+    void run_integer(const Kernel& k, std::vector<T>& x, std::int64_t offset, const std::int64_t* in,
+                     std::size_t pixels, std::int64_t* out, MvauCounters& cnt);
     void check_input(const std::int64_t* in, std::size_t n) const;
     [[noreturn]] void throw_bad_raw(const std::int64_t* in, std::size_t i) const;
 

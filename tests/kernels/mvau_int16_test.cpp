@@ -20,8 +20,7 @@
 using namespace hls4pc;
 using namespace hls4pc::kernels;
 using arith_test::uniform;
-using mvau_fixtures::replicate;
-using mvau_fixtures::spec_of;
+using mvau_fixtures::engine_vs_golden;
 using Path = MvauEngine::Path;
 
 namespace {
@@ -30,21 +29,6 @@ MvauEngine::Options int16_only() {
     MvauEngine::Options o;
     o.int8_kernel = false;
     return o;
-}
-
-// Engine vs golden on `in`; returns "" when bits and counters agree.
-std::string compare(const MvauConfig& c, const std::vector<std::int64_t>& m, const std::vector<std::int64_t>& b,
-                    const Frame& in, const MvauEngine::Options& opt, Path* path) {
-    const MvauWeights w = mvau_pack_weights(c, m, b);
-    MvauEngine e(c, w, opt);
-    *path = e.path();
-    Frame got;
-    MvauCounters cnt;
-    e.run(in, got, &cnt);
-    const auto g = golden::mvau(spec_of(c), m, b, replicate(in, c.in_channels, c.neuron_fold()));
-    const bool counters = cnt.mul == g.mul && cnt.acc == g.acc && cnt.bias == g.bias && cnt.output == g.output;
-    if (got == g.out && counters) return "";
-    return e.path_reason() + (got != g.out ? " (bits differ)" : " (counters differ)");
 }
 
 // The selector's bound, computed here from its definition: the largest |raw| of the input
@@ -95,7 +79,7 @@ TEST_CASE("mvau int16: random configurations up to 16-bit raws, every output mod
         const Frame in = arith_test::random_raws(rng, c.input, (std::size_t)uniform(rng, 1, 11) * c.in_channels);
         const bool expect = within_int16_bound(c.input, m, c.in_channels, c.out_channels);
         Path p = Path::Reference;
-        const std::string why = compare(c, m, b, in, int16_only(), &p);
+        const std::string why = engine_vs_golden(c, m, b, in, int16_only(), &p);
         int16 += p == Path::Int16Gemm;
         expected_int16 += expect;
         if ((!why.empty() || (p == Path::Int16Gemm) != expect) && ++bad <= 5)
@@ -131,7 +115,7 @@ TEST_CASE("mvau int16: the bound X * sum|w| < 2^31 taken one raw inside, refused
         const std::vector<std::int64_t> m{-32768, 32767, t, 32767, -32768, -t}, b{5, -7};
         const Frame in{-32768, 32767, 32767, 32767, -32768, -32768, 0, 0, 0};
         Path p = Path::Reference;
-        CHECK(compare(c, m, b, in, int16_only(), &p).empty());
+        CHECK(engine_vs_golden(c, m, b, in, int16_only(), &p).empty());
         CHECK(p == (t == 0 ? Path::Int16Gemm : Path::DoubleGemm));
     }
 }
@@ -152,10 +136,10 @@ TEST_CASE("mvau int16: forced off, the same configuration runs the float GEMM wi
     MvauEngine::Options off = int16_only();
     off.int16_kernel = false;
     Path p = Path::Reference;
-    CHECK(compare(c, m, b, in, off, &p).empty());
+    CHECK(engine_vs_golden(c, m, b, in, off, &p).empty());
     CHECK(p == Path::FloatGemm);
     if (detail::int16_gemm_supported()) {
-        CHECK(compare(c, m, b, in, int16_only(), &p).empty());
+        CHECK(engine_vs_golden(c, m, b, in, int16_only(), &p).empty());
         CHECK(p == Path::Int16Gemm);
     }
 }

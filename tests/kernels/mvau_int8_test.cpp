@@ -19,31 +19,8 @@
 using namespace hls4pc;
 using namespace hls4pc::kernels;
 using arith_test::uniform;
-using mvau_fixtures::replicate;
-using mvau_fixtures::spec_of;
+using mvau_fixtures::engine_vs_golden;
 using Path = MvauEngine::Path;
-
-namespace {
-
-bool same(const MvauCounters& a, const golden::MvauResult& g) {
-    return a.mul == g.mul && a.acc == g.acc && a.bias == g.bias && a.output == g.output;
-}
-
-// Engine vs golden on `in`; returns "" when bits and counters agree.
-std::string compare(const MvauConfig& c, const std::vector<std::int64_t>& m, const std::vector<std::int64_t>& b,
-                    const Frame& in, const MvauEngine::Options& opt, Path* path = nullptr) {
-    const MvauWeights w = mvau_pack_weights(c, m, b);
-    MvauEngine e(c, w, opt);
-    if (path) *path = e.path();
-    Frame got;
-    MvauCounters cnt;
-    e.run(in, got, &cnt);
-    const auto g = golden::mvau(spec_of(c), m, b, replicate(in, c.in_channels, c.neuron_fold()));
-    if (got == g.out && same(cnt, g)) return "";
-    return e.path_reason() + (got != g.out ? " (bits differ)" : " (counters differ)");
-}
-
-}  // namespace
 
 TEST_CASE("mvau int8: random 8-bit configurations, every output mode, against the sc_fix golden",
           "[kernels][mvau][int8]") {
@@ -74,7 +51,7 @@ TEST_CASE("mvau int8: random 8-bit configurations, every output mode, against th
         const auto b = arith_test::random_raws(rng, c.bias, (std::size_t)c.out_channels);
         const Frame in = arith_test::random_raws(rng, c.input, (std::size_t)uniform(rng, 1, 11) * c.in_channels);
         Path p = Path::Reference;
-        const std::string why = compare(c, m, b, in, MvauEngine::Options{}, &p);
+        const std::string why = engine_vs_golden(c, m, b, in, MvauEngine::Options{}, &p);
         int8 += p == Path::Int8Gemm;
         if (!why.empty() && ++bad <= 5)
             UNSCOPED_INFO("config " << k << ": Cin " << c.in_channels << " Cout " << c.out_channels << " in "
@@ -106,7 +83,7 @@ TEST_CASE("mvau int8: the selector refuses the int8 kernel one channel past the 
         c.output = fx::Format::make(16, 16, true, fx::Quant::RND_CONV, fx::Overflow::SAT);
         const std::vector<std::int64_t> m((std::size_t)cin, -128), b{5};
         Path p = Path::Reference;
-        CHECK(compare(c, m, b, Frame((std::size_t)2 * cin, 127), MvauEngine::Options{}, &p).empty());
+        CHECK(engine_vs_golden(c, m, b, Frame((std::size_t)2 * cin, 127), MvauEngine::Options{}, &p).empty());
         const Path past = detail::int16_gemm_supported() ? Path::Int16Gemm : Path::DoubleGemm;
         CHECK(p == (cin == 65793 ? Path::Int8Gemm : past));
     }
@@ -130,10 +107,10 @@ TEST_CASE("mvau int8: the float GEMM stops exactly where partial sums reach 2^24
         c.output = fx::Format::make(8, 1, true, fx::Quant::RND_CONV, fx::Overflow::SAT_SYM);
         const std::vector<std::int64_t> m((std::size_t)3 * cin, -128), b{127, -128, 0};
         Path p = Path::Reference;
-        CHECK(compare(c, m, b, Frame((std::size_t)3 * cin, -128), no_int8, &p).empty());
+        CHECK(engine_vs_golden(c, m, b, Frame((std::size_t)3 * cin, -128), no_int8, &p).empty());
         CHECK(p == (cin == 1023 ? Path::FloatGemm : Path::DoubleGemm));
         if (detail::int8_gemm_supported()) {  // and the int8 kernel, on both sides: same bits
-            CHECK(compare(c, m, b, Frame((std::size_t)3 * cin, -128), MvauEngine::Options{}, &p).empty());
+            CHECK(engine_vs_golden(c, m, b, Frame((std::size_t)3 * cin, -128), MvauEngine::Options{}, &p).empty());
             CHECK(p == Path::Int8Gemm);
         }
     }
