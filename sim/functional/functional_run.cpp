@@ -66,13 +66,17 @@ FrameResult FunctionalPipeline::run_frame(const Frame& points, std::vector<Frame
     values[g_.input_channel].assign(points.begin(), points.end());
     FrameResult r;
     r.counters.resize(g_.stages.size());
+    last_grouper_ = -1;
     for (std::size_t i = 0; i < g_.stages.size(); ++i) {
         const auto& s = g_.stages[i];
         if (!streams && fused_[i]) {  // MVAU + requant (+ ReLU) in one pass; inputs consumed
             FusedMvau& f = *fused_[i];
             Frame out = take_buffer(f.output_channel());
             Frame& in = values[s.inputs[0]];
-            f.run(in, out, &r.counters[i]);
+            const std::vector<std::int64_t>* neighbours = nullptr;
+            if (f.grouper_stage() >= 0 && f.grouper_stage() == last_grouper_)
+                neighbours = &r.grouping.back().neighbours;
+            f.run(in, out, &r.counters[i], neighbours);
             if (in.capacity()) pool_.push_back(std::move(in));
             in = Frame();
             values[f.output_channel()].swap(out);
@@ -98,7 +102,10 @@ FrameResult FunctionalPipeline::run_frame(const Frame& points, std::vector<Frame
             kernel(i).run(in, out, r.counters[i]);
         }
         Grouping gr;
-        if (kernel(i).last_grouping(gr.sampled, gr.neighbours)) r.grouping.push_back(std::move(gr));
+        if (kernel(i).last_grouping(gr.sampled, gr.neighbours)) {
+            r.grouping.push_back(std::move(gr));
+            last_grouper_ = (int)i;
+        }
         for (std::size_t p = 0; p < s.outputs.size(); ++p) {
             if (s.outputs[p] >= 0) values[s.outputs[p]].swap(out[p]);
             // A discarded output, or the channel's old buffer. Pooled buffers keep their size

@@ -34,6 +34,12 @@ public:
     FrameResult run_frame(const Frame& points, std::vector<Frame>* streams = nullptr);
 
     std::size_t fused_chains() const { return fused_count_; }
+    // Fused chains whose MVAU reads a grouper's rows (and shares their halves).
+    std::size_t grouped_chains() const {
+        std::size_t n = 0;
+        for (const auto& f : fused_) n += f && f->grouper_stage() >= 0;
+        return n;
+    }
 
 private:
     Frame take_buffer(int channel);  // a pooled buffer for `channel`'s values, or an empty one
@@ -43,6 +49,7 @@ private:
     std::vector<std::unique_ptr<StageKernel>> kernels_;
     std::vector<std::optional<FusedMvau>> fused_;  // by first stage index
     std::size_t fused_count_ = 0;
+    int last_grouper_ = -1;  // the stage whose grouping r.grouping.back() is, this frame
     std::vector<Frame> values_;  // the streams of the frame being run, by channel id
     std::vector<Frame> pool_;    // spare buffers (capacity kept), reused by later stages
 };

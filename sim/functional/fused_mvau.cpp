@@ -22,6 +22,35 @@ bool only_reader(const graph::Graph& g, int channel, std::size_t expected) {
     return readers == 1 && found;
 }
 
+// The stage writing `channel`, and on which port; -1 when none.
+int producer(const graph::Graph& g, int channel, std::size_t* port) {
+    for (std::size_t i = 0; i < g.stages.size(); ++i)
+        for (std::size_t p = 0; p < g.stages[i].outputs.size(); ++p)
+            if (g.stages[i].outputs[p] == channel) {
+                *port = p;
+                return (int)i;
+            }
+    return -1;
+}
+
+// The grouper whose new-points rows reach `channel` through DWCs only (-1 if none), with D.
+int grouper_behind(const graph::Graph& g, int channel, int* D) {
+    for (int hops = 0; hops < 8; ++hops) {
+        std::size_t port = 0;
+        const int s = producer(g, channel, &port);
+        if (s < 0) return -1;
+        const auto& st = g.stages[(std::size_t)s];
+        if (const auto* gc = std::get_if<kernels::GrouperConfig>(&st.config)) {
+            if (port != 1) return -1;  // port 0 is new-xyz
+            *D = gc->D;
+            return s;
+        }
+        if (st.kind() != "dwc" || st.inputs.size() != 1) return -1;
+        channel = st.inputs[0];
+    }
+    return -1;
+}
+
 }  // namespace
 
 std::optional<FusedMvau> FusedMvau::at(const graph::Graph& g, std::size_t first) {
@@ -48,12 +77,41 @@ std::optional<FusedMvau> FusedMvau::at(const graph::Graph& g, std::size_t first)
             out_channel = u.outputs[0];
         }
     }
-    return FusedMvau(fused, *m.weights, relu, out_channel);
+    FusedMvau f(fused, *m.weights, relu, out_channel);
+    int D = 0;
+    const int grouper = grouper_behind(g, m.inputs[0], &D);
+    if (grouper >= 0 && 2 * D == mc->in_channels && f.engine_.has_halves()) {
+        const auto& gc = std::get<kernels::GrouperConfig>(g.stages[(std::size_t)grouper].config);
+        f.grouper_stage_ = grouper;
+        f.grouper_points_ = gc.N;
+        f.grouper_neighbours_ = gc.S;
+    }
+    return f;
 }
 
-void FusedMvau::run(const Frame& in, Frame& out, StageCounters* counters) {
+void FusedMvau::run(const Frame& in, Frame& out, StageCounters* counters, const std::vector<std::int64_t>* neighbours) {
     kernels::MvauCounters m;
-    engine_.run(in, out, &m);
+    if (neighbours && grouper_stage_ >= 0 && grouper_neighbours_ > 0) {
+        // Row r = [feature(neighbours[r]) | feature(center of group r / S)]: the keys; the
+        // engine checks that the rows really share those halves.
+        const std::size_t rows = neighbours->size(), S = (std::size_t)grouper_neighbours_;
+        left_key_.resize(rows);
+        right_key_.resize(rows);
+        bool in_range = true;
+        for (std::size_t r = 0; r < rows; ++r) {
+            const std::int64_t p = (*neighbours)[r];
+            in_range = in_range && p >= 0 && p < grouper_points_;
+            left_key_[r] = (std::uint32_t)p;
+            right_key_[r] = (std::uint32_t)(r / S);
+        }
+        if (in_range)
+            engine_.run_shared_halves(in, left_key_, (std::size_t)grouper_points_, right_key_, (rows + S - 1) / S,
+                                      out, &m);
+        else
+            engine_.run(in, out, &m);
+    } else {
+        engine_.run(in, out, &m);
+    }
     if (relu_)
         for (auto& v : out) v = v < 0 ? 0 : v;
     kernels::RequantCounters q;

@@ -8,6 +8,9 @@
 //    Q_Req(acc), which is what an engine with Output := the requant's output computes;
 //  - the ReLU (optional) converts nothing (holds_exactly(ReLU out, ReLU in), its input the
 //    requant's output): it is max(x, 0) and counts nothing.
+// When the MVAU reads a grouper's [neighbour | center] rows (through DWCs, which move values
+// unchanged), the fused pass shares their halves (MvauEngine::run_shared_halves): each
+// point's and each center's products are summed once, not once per row they appear in.
 // The counters are given back to the stages they belong to: the MVAU its mul/acc/bias (and
 // output = 0), the requant the output overflows, the ReLU 0. The SystemC modules and runs
 // that keep every stream (dumps) use the stages one by one.
@@ -30,8 +33,12 @@ public:
 
     std::size_t stages() const { return relu_ ? 3 : 2; }  // graph stages it stands for
     int output_channel() const { return output_channel_; }
+    // The grouper stage whose rows the MVAU reads (its grouping names the shared halves), or -1.
+    int grouper_stage() const { return grouper_stage_; }
     // in: the MVAU's input; out: the last fused stage's output; counters[k] for stage first+k.
-    void run(const Frame& in, Frame& out, StageCounters* counters);
+    // neighbours (G*S indices into the grouper's N points, group-major), when given, are the
+    // grouper_stage()'s of this frame.
+    void run(const Frame& in, Frame& out, StageCounters* counters, const std::vector<std::int64_t>* neighbours = nullptr);
 
 private:
     FusedMvau(const kernels::MvauConfig& cfg, const kernels::MvauWeights& w, bool relu, int output_channel)
@@ -39,6 +46,9 @@ private:
     kernels::MvauEngine engine_;
     bool relu_;
     int output_channel_;
+    int grouper_stage_ = -1;
+    int grouper_points_ = 0, grouper_neighbours_ = 0;  // the grouper's N and S
+    std::vector<std::uint32_t> left_key_, right_key_;
 };
 
 }  // namespace hls4pc::functional

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cstring>
 #include <type_traits>
 
 #include "fixed/convert_bulk.hpp"
@@ -241,12 +242,26 @@ bool MvauEngine::plan_fast_path(const MvauWeights& w) {
     // sum is 0 and any shift would do.
     acc_shift_ = w_min == 0 && w_max == 0 ? 0 : acc_shift;
     if (integer_kernel) {
+        // The halves for run_shared_halves: each a C_out x C_in/2 matrix.
+        halves_ = C_in % 2 == 0;
+        std::array<std::vector<std::int64_t>, 2> half;
+        if (halves_) {
+            const int H = C_in / 2;
+            for (int h = 0; h < 2; ++h) {
+                half[h].resize((std::size_t)C_out * H);
+                for (int o = 0; o < C_out; ++o)
+                    std::copy_n(m.data() + (std::size_t)o * C_in + (std::size_t)h * H, H,
+                                half[h].data() + (std::size_t)o * H);
+            }
+        }
         if (path_ == Path::Int8Gemm) {
             int8_.pack(m.data(), C_in, C_out, cfg_.input.is_signed);
             x_u8_.resize(int8_.x_stride());
+            for (int h = 0; h < 2 && halves_; ++h) int8_half_[h].pack(half[h].data(), C_in / 2, C_out, cfg_.input.is_signed);
         } else {
             int16_.pack(m.data(), C_in, C_out);
             x_i16_.resize(int16_.x_stride());
+            for (int h = 0; h < 2 && halves_; ++h) int16_half_[h].pack(half[h].data(), C_in / 2, C_out);
         }
         y_i32_.resize((std::size_t)C_out);
         reason_ = "exact " + kind + " GEMM: Mul " + cfg_.mul.str() + " holds every product and Acc " +
@@ -335,6 +350,99 @@ void MvauEngine::run_integer(const Kernel& k, std::vector<T>& x, std::int64_t of
     if (mn < lo || mx > hi) check_input(in, n_in);  // throws with the first bad raw
     k.run(x.data(), pixels, y_i32_.data());
     finish_outputs(y_i32_.data(), pixels, out, cnt);
+}
+
+template <class T>
+bool MvauEngine::pack_half(const std::int64_t* in, const std::vector<std::uint32_t>& reps, std::size_t c0,
+                           std::size_t stride, std::int64_t offset, std::vector<T>& x) const {
+    const std::size_t C_in = (std::size_t)cfg_.in_channels, H = C_in / 2;
+    if (x.size() < reps.size() * stride) x.resize(reps.size() * stride);
+    const std::int64_t lo = cfg_.input.min_raw(), hi = cfg_.input.max_raw();
+    std::int64_t mn = lo, mx = hi;
+    for (std::size_t j = 0; j < reps.size(); ++j) {
+        const std::int64_t* src = in + (std::size_t)reps[j] * C_in + c0;
+        T* t = x.data() + j * stride;
+        for (std::size_t c = 0; c < H; ++c) {
+            const std::int64_t v = src[c];
+            mn = v < mn ? v : mn;
+            mx = v > mx ? v : mx;
+            t[c] = (T)(v + offset);  // exact for every raw of Input, as in run_integer
+        }
+    }
+    return mn >= lo && mx <= hi;
+}
+
+template <class T, class Kernel>
+bool MvauEngine::run_halves_with(const std::array<Kernel, 2>& k, std::vector<T>& x, std::int64_t offset,
+                                 const Frame& in, const std::vector<std::uint32_t>& left_key,
+                                 const std::vector<std::uint32_t>& right_key, std::size_t rows, Frame& out,
+                                 MvauCounters& cnt) {
+    const std::size_t C_in = (std::size_t)cfg_.in_channels, C_out = (std::size_t)cfg_.out_channels;
+    const std::size_t H = C_in / 2;
+    const std::vector<std::uint32_t>* keys[2] = {&left_key, &right_key};
+    // The GEMM of each half's distinct rows, then every row's two sums added.
+    for (int h = 0; h < 2; ++h) {
+        if (!pack_half(in.data(), rep_row_[h], (std::size_t)h * H, k[h].x_stride(), offset, x)) return false;
+        auto& y = y_half_[h];
+        if (y.size() < rep_row_[h].size() * C_out) y.resize(rep_row_[h].size() * C_out);
+        k[h].run(x.data(), rep_row_[h].size(), y.data());
+    }
+    if (y_i32_.size() < rows * C_out) y_i32_.resize(rows * C_out);
+    for (std::size_t r = 0; r < rows; ++r) {
+        const std::int32_t* a = y_half_[0].data() + (std::size_t)dense_[0][(*keys[0])[r]] * C_out;
+        const std::int32_t* b = y_half_[1].data() + (std::size_t)dense_[1][(*keys[1])[r]] * C_out;
+        std::int32_t* y = y_i32_.data() + r * C_out;
+        for (std::size_t o = 0; o < C_out; ++o) y[o] = a[o] + b[o];
+    }
+    out.resize(rows * C_out);
+    finish_outputs(y_i32_.data(), rows, out.data(), cnt);
+    return true;
+}
+
+void MvauEngine::run_shared_halves(const Frame& in, const std::vector<std::uint32_t>& left_key, std::size_t left_keys,
+                                   const std::vector<std::uint32_t>& right_key, std::size_t right_keys, Frame& out,
+                                   MvauCounters* counters) {
+    const std::size_t C_in = (std::size_t)cfg_.in_channels, H = C_in / 2;
+    const std::size_t rows = C_in ? in.size() / C_in : 0;
+    last_shared_ = 0;
+    auto plain = [&] { run(in, out, counters); };
+    if (!halves_ || &in == &out || rows == 0 || in.size() != rows * C_in || left_key.size() != rows ||
+        right_key.size() != rows)
+        return plain();
+    // The first row of each key is its half's representative; every other row must hold the
+    // same half, value for value, or nothing is shared (the keys are a hint, not a promise).
+    const std::vector<std::uint32_t>* keys[2] = {&left_key, &right_key};
+    const std::size_t key_count[2] = {left_keys, right_keys};
+    constexpr std::uint32_t kNone = 0xffffffffu;
+    for (int h = 0; h < 2; ++h) {
+        dense_[h].assign(key_count[h], kNone);
+        rep_row_[h].clear();
+        for (std::size_t r = 0; r < rows; ++r) {
+            const std::uint32_t key = (*keys[h])[r];
+            if (key >= key_count[h]) return plain();
+            std::uint32_t& d = dense_[h][key];
+            if (d == kNone) {
+                d = (std::uint32_t)rep_row_[h].size();
+                rep_row_[h].push_back((std::uint32_t)r);
+                continue;
+            }
+            const std::int64_t* a = in.data() + r * C_in + (std::size_t)h * H;
+            const std::int64_t* b = in.data() + (std::size_t)rep_row_[h][d] * C_in + (std::size_t)h * H;
+            if (std::memcmp(a, b, H * sizeof(std::int64_t)) != 0) return plain();
+        }
+    }
+    MvauCounters local;
+    const bool done = path_ == Path::Int8Gemm
+                          ? run_halves_with(int8_half_, x_u8_, int8_.x_bias, in, left_key, right_key, rows, out, local)
+                          : run_halves_with(int16_half_, x_i16_, 0, in, left_key, right_key, rows, out, local);
+    if (!done) return plain();  // a raw outside Input: run() reports it as mvau_layer would
+    last_shared_ = rep_row_[0].size() + rep_row_[1].size();
+    if (counters) {
+        counters->mul += local.mul;
+        counters->acc += local.acc;
+        counters->bias += local.bias;
+        counters->output += local.output;
+    }
 }
 
 template <class T>

@@ -11,6 +11,7 @@
 // reference ordered loop of mvau.cpp itself (kernels/mvau_core.hpp).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -56,6 +57,21 @@ public:
     // Checks the size and raws like mvau_layer (same messages); in may be out.
     void run(const Frame& in, Frame& out, MvauCounters* counters = nullptr);
 
+    // Rows that are [left half | right half] (C_in/2 values each) of which many share a half,
+    // as a grouper's [neighbour feature | center feature] rows do: left_key[r] / right_key[r]
+    // (< left_keys / right_keys) name row r's halves. The products of each distinct half
+    // are summed once, and row r's sums are its two halves' sums added: the same integers
+    // (exact integer paths only: every partial sum of a half, or of the two added, is a
+    // partial sum of the row, inside the bounds the constructor proved). Rows whose halves
+    // differ from the first row of the same key, keys out of range, or a path without
+    // halves run as run(in, out) does. Same bits, counters and errors as run(in, out).
+    void run_shared_halves(const Frame& in, const std::vector<std::uint32_t>& left_key, std::size_t left_keys,
+                           const std::vector<std::uint32_t>& right_key, std::size_t right_keys, Frame& out,
+                           MvauCounters* counters = nullptr);
+    bool has_halves() const { return halves_; }  // run_shared_halves can share
+    // Distinct halves (left + right) the last run_shared_halves summed; 0 when it ran plain.
+    std::size_t last_shared_halves() const { return last_shared_; }
+
     bool fast_path() const { return path_ != Path::Reference; }  // true when the exact GEMM path is used
     Path path() const { return path_; }
     std::string path_reason() const { return reason_; }  // why the fast path is or is not used
@@ -76,6 +92,14 @@ private:
     template <class T, class Kernel>
     void run_integer(const Kernel& k, std::vector<T>& x, std::int64_t offset, const std::int64_t* in,
                      std::size_t pixels, std::int64_t* out, MvauCounters& cnt);
+    // The halves' packed inputs: rows `reps` (row indices of in), columns [c0, c0 + C_in/2).
+    template <class T>
+    bool pack_half(const std::int64_t* in, const std::vector<std::uint32_t>& reps, std::size_t c0,
+                   std::size_t stride, std::int64_t offset, std::vector<T>& x) const;
+    template <class T, class Kernel>
+    bool run_halves_with(const std::array<Kernel, 2>& k, std::vector<T>& x, std::int64_t offset, const Frame& in,
+                         const std::vector<std::uint32_t>& left_key, const std::vector<std::uint32_t>& right_key,
+                         std::size_t rows, Frame& out, MvauCounters& cnt);
     void check_input(const std::int64_t* in, std::size_t n) const;
     [[noreturn]] void throw_bad_raw(const std::int64_t* in, std::size_t i) const;
 
@@ -106,6 +130,14 @@ private:
     // Int16 path: the packed weights and the inputs as int16s (scratch; the sums in y_i32_).
     detail::Int16Gemm int16_;
     std::vector<std::int16_t> x_i16_;
+    // Shared halves (even C_in, integer paths): the weights' left and right column halves
+    // packed for the same kernel, the halves' sums, and the distinct halves' rows.
+    bool halves_ = false;
+    std::size_t last_shared_ = 0;
+    std::array<detail::Int8Gemm, 2> int8_half_;
+    std::array<detail::Int16Gemm, 2> int16_half_;
+    std::array<std::vector<std::int32_t>, 2> y_half_;
+    std::array<std::vector<std::uint32_t>, 2> rep_row_, dense_;
 };
 
 }  // namespace hls4pc::kernels

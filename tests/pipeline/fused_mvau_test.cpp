@@ -10,6 +10,7 @@
 #include "graph/builder.hpp"
 #include "io/dataset.hpp"
 #include "io/weights_file.hpp"
+#include "kernels/mvau_int16.hpp"
 
 using namespace hls4pc;
 
@@ -41,6 +42,9 @@ TEST_CASE("fused mvau: fused and unfused frames give the same labels, scores and
     functional::FunctionalPipeline fused(g, true), plain(g, false);
     REQUIRE(mvau_requant_pairs(g) == 28);
     CHECK(fused.fused_chains() == 28);
+    // Each stage's transfer MVAU reads its grouper's [neighbour | center] rows (when this CPU
+    // has an integer kernel; the float paths share nothing).
+    if (kernels::detail::int16_gemm_supported()) CHECK(fused.grouped_chains() == 4);
     CHECK(plain.fused_chains() == 0);
 
     io::DatasetOptions d;
