@@ -50,7 +50,7 @@ inline I quantize_int(I src, int drop) {
     return floor_val + (I)up;
 }
 
-template <Quant Q, bool Wrap, class I, class Source>
+template <Quant Q, bool Wrap, bool Rectify, class I, class Source>
 std::uint64_t convert_rows_q(std::size_t rows, std::size_t cols, const Source& source, int src_frac,
                              const Format& of, std::int64_t* out) {
     // A local copy: the stores to out cannot alias its captures then, so the loops vectorise
@@ -62,7 +62,10 @@ std::uint64_t convert_rows_q(std::size_t rows, std::size_t cols, const Source& s
     std::uint64_t ovf = 0;
     if (drop < 0 || drop > kBits - 2) {  // unusual shapes: fx::convert as it is
         for (std::size_t r = 0; r < rows; ++r)
-            for (std::size_t c = 0; c < cols; ++c) out[r * cols + c] = convert((wide_t)src(r, c), src_frac, of, &ovf);
+            for (std::size_t c = 0; c < cols; ++c) {
+                const std::int64_t v = convert((wide_t)src(r, c), src_frac, of, &ovf);
+                out[r * cols + c] = Rectify && v < 0 ? 0 : v;
+            }
         return ovf;
     }
     if (Wrap) {
@@ -78,14 +81,14 @@ std::uint64_t convert_rows_q(std::size_t rows, std::size_t cols, const Source& s
                     const I q = quantize_int<Q, I>(src(r, c), drop);
                     const I v = (I)((U)q << up) >> up;
                     changed += v != q;
-                    orow[c] = v;
+                    orow[c] = Rectify && v < 0 ? 0 : v;
                 }
             } else {
                 for (std::size_t c = 0; c < cols; ++c) {
                     const I q = quantize_int<Q, I>(src(r, c), drop);
                     const I v = (I)((U)q & mask);
                     changed += v != q;
-                    orow[c] = v;
+                    orow[c] = Rectify && v < 0 ? 0 : v;
                 }
             }
         }
@@ -111,14 +114,14 @@ std::uint64_t convert_rows_q(std::size_t rows, std::size_t cols, const Source& s
                     const I q = quantize_int<Q, I>(src(r, c), drop);
                     const bool in = q >= lo && q <= hi;
                     changed += !in;
-                    orow[c] = in ? q : 0;
+                    orow[c] = in && !(Rectify && q < 0) ? q : 0;
                 }
             } else {
                 for (std::size_t c = 0; c < cols; ++c) {
                     const I q = quantize_int<Q, I>(src(r, c), drop);
                     const I v = q < lo ? lo : (q > hi ? hi : q);
                     changed += v != q;
-                    orow[c] = v;
+                    orow[c] = Rectify && v < 0 ? 0 : v;
                 }
             }
         }
@@ -128,7 +131,8 @@ std::uint64_t convert_rows_q(std::size_t rows, std::size_t cols, const Source& s
         for (std::size_t c = 0; c < cols; ++c) {
             const I s = src(r, c);
             const I q = quantize_int<Q, I>(s, drop);
-            out[r * cols + c] = q >= lo && q <= hi ? q : convert((wide_t)s, src_frac, of, &ovf);
+            const std::int64_t v = q >= lo && q <= hi ? q : convert((wide_t)s, src_frac, of, &ovf);
+            out[r * cols + c] = Rectify && v < 0 ? 0 : v;
         }
     return ovf;
 }
@@ -138,15 +142,17 @@ std::uint64_t convert_rows_q(std::size_t rows, std::size_t cols, const Source& s
 // True when every raw of `f` is an int32_t (convert_rows<std::int32_t> may take it).
 inline bool raws_fit_int32(const Format& f) { return f.is_signed ? f.width <= 32 : f.width < 32; }
 
-template <class I, class Source>
+// Rectify: every result then goes through max(result, 0) (a ReLU fused after the conversion:
+// the count is still the conversion's).
+template <class I, bool Rectify = false, class Source>
 std::uint64_t convert_rows(std::size_t rows, std::size_t cols, const Source& src, int src_frac, const Format& dst,
                            std::int64_t* out) {
     static_assert(std::is_same_v<I, std::int32_t> || std::is_same_v<I, std::int64_t>, "I: int32_t or int64_t");
     const bool wrap = dst.overflow == Overflow::WRAP;
     auto run = [&](auto quant) {
         constexpr Quant Q = decltype(quant)::value;
-        return wrap ? bulk_detail::convert_rows_q<Q, true, I>(rows, cols, src, src_frac, dst, out)
-                    : bulk_detail::convert_rows_q<Q, false, I>(rows, cols, src, src_frac, dst, out);
+        return wrap ? bulk_detail::convert_rows_q<Q, true, Rectify, I>(rows, cols, src, src_frac, dst, out)
+                    : bulk_detail::convert_rows_q<Q, false, Rectify, I>(rows, cols, src, src_frac, dst, out);
     };
     switch (dst.quant) {
         case Quant::TRN: return run(std::integral_constant<Quant, Quant::TRN>{});

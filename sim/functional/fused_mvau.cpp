@@ -66,18 +66,28 @@ std::optional<FusedMvau> FusedMvau::at(const graph::Graph& g, std::size_t first)
     kernels::MvauConfig fused = *mc;
     fused.output = rc->output;
     int out_channel = r.outputs[0];
-    bool relu = false;
-    if (first + 2 < g.stages.size()) {
-        const auto& u = g.stages[first + 2];
+    std::size_t count = 2;
+    // The ReLU after the requant, directly or through one DWC (which moves values unchanged).
+    int relu_input = r.outputs[0];
+    std::size_t u_at = first + 2;
+    if (u_at < g.stages.size() && g.stages[u_at].kind() == "dwc" && g.stages[u_at].inputs.size() == 1 &&
+        g.stages[u_at].outputs.size() == 1 && g.stages[u_at].inputs[0] == relu_input &&
+        only_reader(g, relu_input, u_at)) {
+        relu_input = g.stages[u_at].outputs[0];
+        ++u_at;
+    }
+    if (u_at < g.stages.size()) {
+        const auto& u = g.stages[u_at];
         const auto* uc = std::get_if<kernels::ReluConfig>(&u.config);
-        if (uc && u.inputs.size() == 1 && u.outputs.size() == 1 && u.inputs[0] == r.outputs[0] &&
-            only_reader(g, r.outputs[0], first + 2) && uc->input == rc->output &&
+        if (uc && u.inputs.size() == 1 && u.outputs.size() == 1 && u.inputs[0] == relu_input &&
+            only_reader(g, relu_input, u_at) && uc->input == rc->output &&
             kernels::holds_exactly(uc->output, uc->input)) {
-            relu = true;
+            count = u_at - first + 1;
             out_channel = u.outputs[0];
         }
     }
-    FusedMvau f(fused, *m.weights, relu, out_channel);
+    FusedMvau f(fused, *m.weights, count, out_channel);
+    if (count > 2) f.rectified_ = f.engine_.set_rectify(true);  // the ReLU inside Q_Out's pass
     int D = 0;
     const int grouper = grouper_behind(g, m.inputs[0], &D);
     if (grouper >= 0 && 2 * D == mc->in_channels && f.engine_.has_halves()) {
@@ -112,14 +122,15 @@ void FusedMvau::run(const Frame& in, Frame& out, StageCounters* counters, const 
     } else {
         engine_.run(in, out, &m);
     }
-    if (relu_)
+    const bool relu = stage_count_ > 2;
+    if (relu && !rectified_)
         for (auto& v : out) v = v < 0 ? 0 : v;
     kernels::RequantCounters q;
     q.output = m.output;  // Q_Req's overflows: the requant stage's
     m.output = 0;         // Q_Output held every accumulator exactly
     counters[0].add(m.overflows());
     counters[1].add(q.overflows());
-    if (relu_) counters[2].add(kernels::ReluCounters{}.overflows());
+    if (relu) counters[stage_count_ - 1].add(kernels::ReluCounters{}.overflows());  // (a DWC counts nothing)
 }
 
 }  // namespace hls4pc::functional

@@ -6,7 +6,8 @@
 //    Q_Output is the identity, never counts), as the requant glue builds it (issue 16), and
 //    the requant's input format is that output format; then Q_Req(Q_Output(acc)) =
 //    Q_Req(acc), which is what an engine with Output := the requant's output computes;
-//  - the ReLU (optional) converts nothing (holds_exactly(ReLU out, ReLU in), its input the
+//  - the ReLU (optional, directly after the requant or after one DWC, which moves values
+//    unchanged and counts nothing) converts nothing (holds_exactly(ReLU out, ReLU in), its input the
 //    requant's output): it is max(x, 0) and counts nothing.
 // When the MVAU reads a grouper's [neighbour | center] rows (through DWCs, which move values
 // unchanged), the fused pass shares their halves (MvauEngine::run_shared_halves): each
@@ -31,7 +32,7 @@ public:
     // ReLU), or nothing when the stages there do not fuse exactly.
     static std::optional<FusedMvau> at(const graph::Graph& g, std::size_t first);
 
-    std::size_t stages() const { return relu_ ? 3 : 2; }  // graph stages it stands for
+    std::size_t stages() const { return stage_count_; }  // graph stages it stands for
     int output_channel() const { return output_channel_; }
     // The grouper stage whose rows the MVAU reads (its grouping names the shared halves), or -1.
     int grouper_stage() const { return grouper_stage_; }
@@ -41,11 +42,13 @@ public:
     void run(const Frame& in, Frame& out, StageCounters* counters, const std::vector<std::int64_t>* neighbours = nullptr);
 
 private:
-    FusedMvau(const kernels::MvauConfig& cfg, const kernels::MvauWeights& w, bool relu, int output_channel)
-        : engine_(cfg, w), relu_(relu), output_channel_(output_channel) {}
+    FusedMvau(const kernels::MvauConfig& cfg, const kernels::MvauWeights& w, std::size_t stage_count,
+              int output_channel)
+        : engine_(cfg, w), stage_count_(stage_count), output_channel_(output_channel) {}
     kernels::MvauEngine engine_;
-    bool relu_;
+    std::size_t stage_count_;  // 2: MVAU, requant; 3: + ReLU; 4: + DWC, ReLU
     int output_channel_;
+    bool rectified_ = false;  // the engine applies the ReLU (else a pass after it)
     int grouper_stage_ = -1;
     int grouper_points_ = 0, grouper_neighbours_ = 0;  // the grouper's N and S
     std::vector<std::uint32_t> left_key_, right_key_;

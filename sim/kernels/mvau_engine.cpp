@@ -459,7 +459,8 @@ void MvauEngine::finish_outputs(const T* y, std::size_t pixels, std::int64_t* ou
         auto acc_of = [y, C_out, shift, bias](std::size_t p, std::size_t o) {
             return (I)((U)(I)y[p * C_out + o] << shift) + (I)bias[o];
         };
-        return fx::convert_rows<I>(pixels, C_out, acc_of, acc_frac, cfg_.output, out);
+        return rectify_ ? fx::convert_rows<I, true>(pixels, C_out, acc_of, acc_frac, cfg_.output, out)
+                        : fx::convert_rows<I, false>(pixels, C_out, acc_of, acc_frac, cfg_.output, out);
     };
     const bool narrow = fx::raws_fit_int32(cfg_.acc) && fx::raws_fit_int32(cfg_.output);
     cnt.output += narrow ? outputs(std::int32_t{}) : outputs(std::int64_t{});

@@ -72,6 +72,14 @@ public:
     // Distinct halves (left + right) the last run_shared_halves summed; 0 when it ran plain.
     std::size_t last_shared_halves() const { return last_shared_; }
 
+    // On: every output raw goes through max(raw, 0) after Q_Out (a ReLU fused after the
+    // layer, functional/fused_mvau; Q_Out's overflow count is unchanged). Exact GEMM paths
+    // only: returns false (and stays off) on the reference loop.
+    bool set_rectify(bool on) {
+        rectify_ = on && path_ != Path::Reference;
+        return rectify_ == on;
+    }
+
     bool fast_path() const { return path_ != Path::Reference; }  // true when the exact GEMM path is used
     Path path() const { return path_; }
     std::string path_reason() const { return reason_; }  // why the fast path is or is not used
@@ -132,6 +140,7 @@ private:
     std::vector<std::int16_t> x_i16_;
     // Shared halves (even C_in, integer paths): the weights' left and right column halves
     // packed for the same kernel, the halves' sums, and the distinct halves' rows.
+    bool rectify_ = false;
     bool halves_ = false;
     std::size_t last_shared_ = 0;
     std::array<detail::Int8Gemm, 2> int8_half_;
