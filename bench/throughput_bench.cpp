@@ -189,8 +189,10 @@ int main(int argc, char** argv) {
     }
 
     // Functional, bit-exact: whole frames, 1 thread and all cores (run_functional, the
-    // accuracy runs' path).
-    std::vector<kernels::Frame> batch(clouds.begin(), clouds.begin() + std::min<std::size_t>(clouds.size(), 32));
+    // accuracy runs' path). Each call builds its threads' pipelines (about 20 ms each: the
+    // MVAU engines plan their paths from the weights), which a user's run does once for the
+    // whole data set: the 64 clouds a call keep that under a tenth of the time.
+    std::vector<kernels::Frame> batch(clouds.begin(), clouds.begin() + std::min<std::size_t>(clouds.size(), 64));
     const double sps1 = rate(seconds, batch.size(), [&] { functional::run_functional(g, batch, 1); });
     const double spsN = rate(seconds, batch.size(), [&] { functional::run_functional(g, batch, cores); });
 
