@@ -140,10 +140,28 @@ bool MvauEngine::plan_fast_path(const MvauWeights& w) {
     // overflow int64 sends the row to the 128-bit loop): identical values, faster.
     const bool narrow_raws = x_lo > -((wide_t)1 << 31) && x_hi < ((wide_t)1 << 31) && w_min > -(1LL << 31) &&
                              w_max < (1LL << 31);
+    // And when no sum of C_in products can leave int64 (C_in * |x|max * |w|max < 2^62), the
+    // same sums without overflow checks, which vectorise (a frame's pipelines plan every
+    // MVAU: this loop was most of a pipeline's 20 ms build).
+    const wide_t x_abs_max = std::max(-x_lo, x_hi), w_abs_max = std::max(-(wide_t)w_min, (wide_t)w_max);
+    const bool no_int64_overflow = narrow_raws && (wide_t)C_in * x_abs_max * w_abs_max < ((wide_t)1 << 62);
     for (int o = 0; o < C_out; ++o) {
         wide_t pos = 0, neg = 0, abs = 0;
         bool too_big = false, done = false;
-        if (narrow_raws) {
+        if (no_int64_overflow) {
+            const std::int64_t xl = (std::int64_t)x_lo, xh = (std::int64_t)x_hi;
+            std::int64_t p64 = 0, n64 = 0, a64 = 0;
+            const std::int64_t* row = m.data() + (std::size_t)o * C_in;
+            for (int c = 0; c < C_in; ++c) {
+                const std::int64_t a = xl * row[c], b = xh * row[c];
+                const std::int64_t hi = a > b ? a : b, lo = a < b ? a : b;
+                p64 += hi > 0 ? hi : 0;
+                n64 += lo < 0 ? lo : 0;
+                a64 += hi > -lo ? hi : -lo;
+            }
+            pos = p64, neg = n64, abs = a64;
+            done = true;
+        } else if (narrow_raws) {
             const std::int64_t xl = (std::int64_t)x_lo, xh = (std::int64_t)x_hi;
             std::int64_t p64 = 0, n64 = 0, a64 = 0;
             bool ovf = false;
