@@ -19,7 +19,7 @@ void FifoChannel::write(std::uint32_t frame, const std::int64_t* values, std::si
         auto& f = (*tap_)[frame];
         f.insert(f.end(), values, values + n);
     }
-    values_.insert(values_.end(), values, values + n);
+    values_.push_back(values, n);
     tokens_.push_back(TokenInfo{frame, (std::uint32_t)n});
     occupancy_ += (std::uint64_t)words_per_token_;
     words_written_ += (std::uint64_t)words_per_token_;
@@ -36,10 +36,8 @@ TokenInfo FifoChannel::read(Activity& reader, StageState waiting_state, kernels:
         --readers_waiting_;
     }
     const TokenInfo t = tokens_.front();
-    tokens_.pop_front();
-    const auto first = values_.begin(), last = values_.begin() + (std::ptrdiff_t)t.values;
-    if (values_out) values_out->insert(values_out->end(), first, last);
-    values_.erase(first, last);
+    tokens_.pop_front(1, nullptr);
+    values_.pop_front(t.values, values_out);
     occupancy_ -= (std::uint64_t)words_per_token_;
     traced();
     if (writers_waiting_) read_.notify(sc_core::SC_ZERO_TIME);

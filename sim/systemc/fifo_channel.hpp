@@ -8,12 +8,12 @@
 #include <systemc>
 
 #include <cstdint>
-#include <deque>
 #include <string>
 #include <vector>
 
 #include "kernels/kernel_common.hpp"
 #include "systemc/activity.hpp"
+#include "systemc/ring.hpp"
 #include "trace/vcd_writer.hpp"
 
 namespace hls4pc::systemc {
@@ -62,10 +62,8 @@ private:
     std::string name_;
     int words_per_token_;
     std::uint64_t depth_;
-    std::deque<TokenInfo> tokens_;
-    // The values of the queued tokens, oldest first. A deque: it grows in small blocks from
-    // the heap (freed blocks are reused), never by copying or zero-filling one big array.
-    std::deque<std::int64_t> values_;
+    Ring<TokenInfo> tokens_;
+    Ring<std::int64_t> values_;  // the values of the queued tokens, oldest first
     // Processes blocked in write()/read(): the events are notified only when one waits
     // (a notification nobody waits for wakes nobody; a process that starts waiting later
     // re-checks its condition first, so no wake-up is ever lost).
