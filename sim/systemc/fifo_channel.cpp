@@ -7,13 +7,14 @@ namespace hls4pc::systemc {
 FifoChannel::FifoChannel(std::string name, int words_per_token, std::uint64_t depth_words)
     : name_(std::move(name)), words_per_token_(words_per_token), depth_(depth_words) {}
 
-void FifoChannel::write(std::uint32_t frame, const std::int64_t* values, std::size_t n, Activity& writer) {
+bool FifoChannel::try_write(std::uint32_t frame, const std::int64_t* values, std::size_t n, Activity& writer) {
     if (!fits()) {
-        writer.set(StageState::StallOut, this);
-        ++writers_waiting_;
-        while (!fits()) sc_core::wait(read_);
-        --writers_waiting_;
+        if (!writer_waiting_) writer.set(StageState::StallOut, this);
+        writer_waiting_ = true;
+        sc_core::next_trigger(read_);
+        return false;
     }
+    writer_waiting_ = false;
     if (tap_ && frame < tap_frames_kept_) {
         if (tap_->size() <= frame) tap_->resize(frame + 1);
         auto& f = (*tap_)[frame];
@@ -25,23 +26,25 @@ void FifoChannel::write(std::uint32_t frame, const std::int64_t* values, std::si
     words_written_ += (std::uint64_t)words_per_token_;
     max_occupancy_ = std::max(max_occupancy_, occupancy_);
     traced();
-    if (readers_waiting_) written_.notify(sc_core::SC_ZERO_TIME);
+    if (reader_waiting_) written_.notify(sc_core::SC_ZERO_TIME);
+    return true;
 }
 
-TokenInfo FifoChannel::read(Activity& reader, StageState waiting_state, kernels::Frame* values_out) {
+bool FifoChannel::try_read(Activity& reader, StageState waiting_state, kernels::Frame* values_out) {
     if (tokens_.empty()) {
-        reader.set(waiting_state, this);
-        ++readers_waiting_;
-        while (tokens_.empty()) sc_core::wait(written_);
-        --readers_waiting_;
+        if (!reader_waiting_) reader.set(waiting_state, this);
+        reader_waiting_ = true;
+        sc_core::next_trigger(written_);
+        return false;
     }
+    reader_waiting_ = false;
     const TokenInfo t = tokens_.front();
     tokens_.pop_front(1, nullptr);
     values_.pop_front(t.values, values_out);
     occupancy_ -= (std::uint64_t)words_per_token_;
     traced();
-    if (writers_waiting_) read_.notify(sc_core::SC_ZERO_TIME);
-    return t;
+    if (writer_waiting_) read_.notify(sc_core::SC_ZERO_TIME);
+    return true;
 }
 
 }  // namespace hls4pc::systemc

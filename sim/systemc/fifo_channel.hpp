@@ -30,12 +30,16 @@ public:
     // depth_words 0 = unbounded.
     FifoChannel(std::string name, int words_per_token, std::uint64_t depth_words);
 
-    // Blocks (stalled on output) while full, then enqueues one token of frame `frame` with
-    // the n values at `values` (copied).
-    void write(std::uint32_t frame, const std::int64_t* values, std::size_t n, Activity& writer);
-    // Blocks while empty, then dequeues the oldest token: its values are appended to
-    // *values_out (dropped when it is nullptr); returns its frame and size.
-    TokenInfo read(Activity& reader, StageState waiting_state, kernels::Frame* values_out);
+    // For the SC_METHOD modules, which cannot block: when the token fits, enqueues one token
+    // of frame `frame` with the n values at `values` (copied) and returns true; when the FIFO
+    // is full, marks the writer stalled on output, makes the calling process wait for a
+    // read (next_trigger) and returns false: the process returns and tries again when it
+    // is triggered. The same waits, in the same order, as a blocking write in a thread.
+    bool try_write(std::uint32_t frame, const std::int64_t* values, std::size_t n, Activity& writer);
+    // Likewise: dequeues the oldest token (its values appended to *values_out, dropped when
+    // it is nullptr) and returns true; when empty, marks the reader `waiting_state` on this
+    // FIFO, waits for a write and returns false.
+    bool try_read(Activity& reader, StageState waiting_state, kernels::Frame* values_out);
 
     const std::string& name() const { return name_; }
     std::uint64_t occupancy() const { return occupancy_; }
@@ -64,10 +68,10 @@ private:
     std::uint64_t depth_;
     Ring<TokenInfo> tokens_;
     Ring<std::int64_t> values_;  // the values of the queued tokens, oldest first
-    // Processes blocked in write()/read(): the events are notified only when one waits
-    // (a notification nobody waits for wakes nobody; a process that starts waiting later
-    // re-checks its condition first, so no wake-up is ever lost).
-    int writers_waiting_ = 0, readers_waiting_ = 0;
+    // The writer (reader) waits for a read (write): the events are notified only then (a
+    // notification nobody waits for wakes nobody; a process that starts waiting later
+    // checks its condition first, so no wake-up is ever lost). One writer, one reader.
+    bool writer_waiting_ = false, reader_waiting_ = false;
     std::uint64_t occupancy_ = 0, max_occupancy_ = 0, words_written_ = 0;
     sc_core::sc_event written_, read_;
     trace::VcdWriter* vcd_ = nullptr;

@@ -7,34 +7,40 @@ SourceModule::SourceModule(const sc_core::sc_module_name& name, timing::FrameSch
                            std::vector<FrameTiming>* timing)
     : sc_core::sc_module(name),
       schedule_(std::move(schedule)),
+      at_(schedule_),
       out_(out),
       clouds_(clouds),
       frames_(frames),
       timing_(timing),
       activity_(std::string(name)) {
-    SC_THREAD(run);
+    SC_METHOD(resume);
 }
 
-void SourceModule::run() {
-    for (std::uint64_t f = 0; f < frames_; ++f) {
-        const kernels::Frame* cloud = clouds_ && !clouds_->empty() ? &(*clouds_)[f] : nullptr;
-        std::size_t next_value = 0;
-        bool first = true;
-        for (const auto& ph : schedule_.phases)
-            for (std::uint64_t r = 0; r < ph.repeat; ++r)
-                for (const auto& s : ph.body)
-                    for (std::uint64_t c = 0; c < s.count; ++c) {
-                        activity_.set(StageState::Busy);
-                        sc_core::wait(cycles(s.cycles));
-                        if (cloud) {
-                            out_->write((std::uint32_t)f, cloud->data() + next_value, 3, activity_);
-                            next_value += 3;
-                        } else {
-                            out_->write((std::uint32_t)f, nullptr, 0, activity_);
-                        }
-                        if (first) (*timing_)[f].first_in = now_cycles();
-                        first = false;
-                    }
+// Each step: busy its cycles (a wait even of 0 cycles: a delta cycle), then one point token.
+void SourceModule::resume() {
+    while (frame_ < frames_) {
+        if (at_.done()) {
+            ++frame_;
+            next_value_ = written_ = 0;
+            at_.restart();
+            continue;
+        }
+        if (!busy_done_) {
+            activity_.set(StageState::Busy);
+            sc_core::next_trigger(cycles(at_.step().cycles));
+            busy_done_ = true;
+            return;
+        }
+        const kernels::Frame* cloud = clouds_ && !clouds_->empty() ? &(*clouds_)[frame_] : nullptr;
+        if (cloud) {
+            if (!out_->try_write((std::uint32_t)frame_, cloud->data() + next_value_, 3, activity_)) return;
+            next_value_ += 3;
+        } else if (!out_->try_write((std::uint32_t)frame_, nullptr, 0, activity_)) {
+            return;
+        }
+        if (written_++ == 0) (*timing_)[frame_].first_in = now_cycles();
+        busy_done_ = false;
+        at_.next();
     }
     activity_.close();
 }
@@ -47,18 +53,21 @@ SinkModule::SinkModule(const sc_core::sc_module_name& name, FifoChannel* in, std
       frames_(frames),
       timing_(timing),
       activity_(std::string(name)) {
-    SC_THREAD(run);
+    SC_METHOD(resume);
 }
 
-void SinkModule::run() {
-    for (std::uint64_t f = 0; f < frames_; ++f) {
-        kernels::Frame first;
-        for (std::uint64_t i = 0; i < tokens_per_frame_; ++i) {
-            in_->read(activity_, StageState::Idle, i == 0 ? &first : nullptr);
-            if (i == 0 && !first.empty()) (*timing_)[f].predicted = first[0];
+void SinkModule::resume() {
+    while (frames_done_ < frames_) {
+        if (token_ < tokens_per_frame_) {
+            if (!in_->try_read(activity_, StageState::Idle, token_ == 0 ? &first_ : nullptr)) return;
+            if (token_ == 0 && !first_.empty()) (*timing_)[frames_done_].predicted = first_[0];
+            ++token_;
+            continue;
         }
-        (*timing_)[f].last_out = now_cycles();
+        (*timing_)[frames_done_].last_out = now_cycles();
         ++frames_done_;
+        token_ = 0;
+        first_.clear();
     }
     activity_.close();
 }

@@ -16,13 +16,14 @@ StageModule::StageModule(const sc_core::sc_module_name& sc_name, const std::stri
                          std::vector<PortBinding> outputs, std::uint64_t frames)
     : sc_core::sc_module(sc_name),
       schedule_(std::move(schedule)),
+      at_(schedule_),
       kernel_(std::move(kernel)),
       in_(std::move(inputs)),
       out_(std::move(outputs)),
       frames_(frames),
       activity_(name),
       per_frame_(frames) {
-    SC_THREAD(run);
+    SC_METHOD(resume);
 }
 
 functional::StageCounters StageModule::counters() const {
@@ -31,76 +32,107 @@ functional::StageCounters StageModule::counters() const {
     return all;
 }
 
-void StageModule::run() {
-    for (std::uint64_t f = 0; f < frames_; ++f) {
-        bool first_read = true, first_write = true;
-        for (const auto& ph : schedule_.phases)
-            for (std::uint64_t r = 0; r < ph.repeat; ++r)
-                for (const auto& s : ph.body)
-                    for (std::uint64_t c = 0; c < s.count; ++c) do_step(s, (std::uint32_t)f, first_read, first_write);
-        for (std::size_t p = 0; p < 2; ++p)
-            if (outbox_pos_[p] < outbox_[p].size() || !pending_[p].empty())
-                throw std::logic_error(activity_.name() + ": frame " + std::to_string(f) +
-                                       " ended with unsent outputs or unused inputs (latency model and kernel disagree)");
-        ++frames_done_;
-        activity_.set(StageState::Idle);
+// Each return inside the loop has set what the process waits for; it is called again then
+// and goes on from doing_/port_/token_. Leaving the loop (all frames done) sets nothing:
+// the process is not called again.
+void StageModule::resume() {
+    while (frame_ < frames_) {
+        if (at_.done()) {
+            end_frame();
+            continue;
+        }
+        const timing::Step& s = at_.step();
+        switch (doing_) {
+        case Doing::Reads:
+            for (; port_ < in_.size(); ++port_, token_ = 0)
+                for (; token_ < s.reads[port_]; ++token_) {
+                    if (!in_[port_].fifo->try_read(activity_, first_read_ ? StageState::Idle : StageState::StallIn,
+                                                   kernel_ ? &pending_[port_] : nullptr))
+                        return;
+                    first_read_ = false;
+                    ++tokens_in_;
+                }
+            doing_ = Doing::Busy;
+            if (s.cycles) {
+                activity_.set(StageState::Busy);
+                sc_core::next_trigger(cycles(s.cycles));
+                return;
+            }
+            [[fallthrough]];
+        case Doing::Busy:
+            doing_ = Doing::Writes;
+            port_ = 0;
+            token_ = 0;
+            if (s.writes[0] || s.writes[1]) {
+                compute();
+                if (first_write_) {
+                    first_write_ = false;
+                    if (schedule_.fill_cycles) {
+                        activity_.set(StageState::Busy);
+                        sc_core::next_trigger(cycles(schedule_.fill_cycles));
+                        return;
+                    }
+                }
+            }
+            [[fallthrough]];
+        case Doing::Writes:
+            for (; port_ < out_.size(); ++port_, token_ = 0)
+                for (; token_ < s.writes[port_]; ++token_)
+                    if (!write_token(port_)) return;
+            doing_ = Doing::Reads;
+            port_ = 0;
+            token_ = 0;
+            at_.next();
+        }
     }
     activity_.close();
 }
 
-void StageModule::do_step(const timing::Step& s, std::uint32_t frame, bool& first_read, bool& first_write) {
-    for (std::size_t p = 0; p < in_.size(); ++p)
-        for (std::uint32_t j = 0; j < s.reads[p]; ++j) {
-            in_[p].fifo->read(activity_, first_read ? StageState::Idle : StageState::StallIn,
-                              kernel_ ? &pending_[p] : nullptr);
-            first_read = false;
-            ++tokens_in_;
-        }
-    if (s.cycles) {
-        activity_.set(StageState::Busy);
-        sc_core::wait(cycles(s.cycles));
-    }
-    const bool writes = s.writes[0] || s.writes[1];
-    if (!writes) return;
-    if (kernel_ && (!pending_[0].empty() || !pending_[1].empty())) {
-        std::array<const kernels::Frame*, 2> in{nullptr, nullptr};
-        for (std::size_t p = 0; p < in_.size(); ++p) in[p] = &pending_[p];
-        kernel_->run(in, kernel_out_, per_frame_[frame]);
-        for (std::size_t p = 0; p < out_.size(); ++p) {
-            if (!out_[p].fifo) continue;
-            auto& box = outbox_[p];
-            if (outbox_pos_[p] == box.size()) {  // all sent: take the new values whole
-                box.swap(kernel_out_[p]);
-                outbox_pos_[p] = 0;
-            } else {
-                box.insert(box.end(), kernel_out_[p].begin(), kernel_out_[p].end());
-            }
-        }
-        for (auto& pend : pending_) pend.clear();
-    }
-    if (first_write) {
-        first_write = false;
-        if (schedule_.fill_cycles) {
-            activity_.set(StageState::Busy);
-            sc_core::wait(cycles(schedule_.fill_cycles));
+void StageModule::compute() {
+    if (!kernel_ || (pending_[0].empty() && pending_[1].empty())) return;
+    std::array<const kernels::Frame*, 2> in{nullptr, nullptr};
+    for (std::size_t p = 0; p < in_.size(); ++p) in[p] = &pending_[p];
+    kernel_->run(in, kernel_out_, per_frame_[frame_]);
+    for (std::size_t p = 0; p < out_.size(); ++p) {
+        if (!out_[p].fifo) continue;
+        auto& box = outbox_[p];
+        if (outbox_pos_[p] == box.size()) {  // all sent: take the new values whole
+            box.swap(kernel_out_[p]);
+            outbox_pos_[p] = 0;
+        } else {
+            box.insert(box.end(), kernel_out_[p].begin(), kernel_out_[p].end());
         }
     }
-    for (std::size_t p = 0; p < out_.size(); ++p)
-        for (std::uint32_t j = 0; j < s.writes[p]; ++j) {
-            ++tokens_out_;
-            if (!out_[p].fifo) continue;
-            if (!kernel_) {
-                out_[p].fifo->write(frame, nullptr, 0, activity_);
-                continue;
-            }
+    for (auto& pend : pending_) pend.clear();
+}
+
+bool StageModule::write_token(std::size_t p) {
+    if (FifoChannel* fifo = out_[p].fifo) {
+        if (!kernel_) {
+            if (!fifo->try_write((std::uint32_t)frame_, nullptr, 0, activity_)) return false;
+        } else {
             const std::size_t v = (std::size_t)out_[p].values_per_token;
             if (outbox_pos_[p] + v > outbox_[p].size())
                 throw std::logic_error(activity_.name() + ": the latency model writes a token the kernel did not produce");
-            // (write() copies the values before it returns; the outbox is not touched while
-            // this process waits in it.)
-            out_[p].fifo->write(frame, outbox_[p].data() + outbox_pos_[p], v, activity_);
+            // (try_write() copies the values; the outbox is not touched while this waits.)
+            if (!fifo->try_write((std::uint32_t)frame_, outbox_[p].data() + outbox_pos_[p], v, activity_)) return false;
             outbox_pos_[p] += v;
         }
+    }
+    ++tokens_out_;
+    return true;
+}
+
+void StageModule::end_frame() {
+    for (std::size_t p = 0; p < 2; ++p)
+        if (outbox_pos_[p] < outbox_[p].size() || !pending_[p].empty())
+            throw std::logic_error(activity_.name() + ": frame " + std::to_string(frame_) +
+                                   " ended with unsent outputs or unused inputs (latency model and kernel disagree)");
+    ++frames_done_;
+    activity_.set(StageState::Idle);
+    ++frame_;
+    first_read_ = first_write_ = true;
+    at_.restart();
 }
 
 }  // namespace hls4pc::systemc

@@ -2,6 +2,15 @@
 // frame (read tokens, be busy the step's cycles, write tokens; the pipeline depth once a
 // frame before the first write) and computes with the stage's kernel — the same kernel as
 // the functional path — on the pixels read since its last output.
+//
+// The process is an SC_METHOD, not an SC_THREAD: each call carries on from where the last
+// one stopped until it has to wait, names what it waits for (next_trigger) and returns.
+// A thread would cost a coroutine stack to map, switch to and unmap for every stage; a
+// method makes the same waits in the same order, and SystemC queues triggered methods
+// exactly as it queues threads, so every process runs at the same times and in the same
+// order within a time: cycles and FIFO occupancies are unchanged. (All of the pipeline's
+// processes are methods: SystemC runs a delta's methods before its threads, so a mix
+// would reorder them.)
 #pragma once
 
 #include <systemc>
@@ -13,6 +22,7 @@
 #include "functional/stage_kernel.hpp"
 #include "systemc/activity.hpp"
 #include "systemc/fifo_channel.hpp"
+#include "systemc/schedule_cursor.hpp"
 #include "timing/latency_model.hpp"
 
 namespace hls4pc::systemc {
@@ -43,10 +53,19 @@ public:
     const timing::FrameSchedule& schedule() const { return schedule_; }
 
 private:
-    void run();
-    void do_step(const timing::Step& s, std::uint32_t frame, bool& first_read, bool& first_write);
+    void resume();                  // the SC_METHOD
+    void compute();                 // the kernel on the pixels read since the last write
+    bool write_token(std::size_t p);  // false: waits for room
+    void end_frame();
 
     timing::FrameSchedule schedule_;
+    ScheduleCursor at_;
+    // Where the current step stands: reading (port_, token_), busy, or writing (port_, token_).
+    enum class Doing { Reads, Busy, Writes } doing_ = Doing::Reads;
+    std::size_t port_ = 0;
+    std::uint32_t token_ = 0;
+    std::uint64_t frame_ = 0;
+    bool first_read_ = true, first_write_ = true;  // of the frame
     std::unique_ptr<functional::StageKernel> kernel_;
     std::vector<PortBinding> in_, out_;
     std::uint64_t frames_;
