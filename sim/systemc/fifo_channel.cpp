@@ -7,26 +7,51 @@ namespace hls4pc::systemc {
 FifoChannel::FifoChannel(std::string name, int words_per_token, std::uint64_t depth_words)
     : name_(std::move(name)), words_per_token_(words_per_token), depth_(depth_words) {}
 
-bool FifoChannel::try_write(std::uint32_t frame, const std::int64_t* values, std::size_t n, Activity& writer) {
-    if (!fits()) {
-        if (!writer_waiting_) writer.set(StageState::StallOut, this);
-        writer_waiting_ = true;
-        sc_core::next_trigger(read_);
-        return false;
+bool FifoChannel::room(Activity& writer) {
+    if (fits()) {
+        writer_waiting_ = false;
+        return true;
     }
-    writer_waiting_ = false;
+    if (!writer_waiting_) writer.set(StageState::StallOut, this);
+    writer_waiting_ = true;
+    sc_core::next_trigger(read_);
+    return false;
+}
+
+kernels::Frame FifoChannel::spare() {
+    if (spare_.empty()) return {};
+    kernels::Frame f = std::move(spare_.back());
+    spare_.pop_back();
+    return f;
+}
+
+void FifoChannel::enqueue(std::uint32_t frame, kernels::Frame&& values) {
     if (tap_ && frame < tap_frames_kept_) {
         if (tap_->size() <= frame) tap_->resize(frame + 1);
         auto& f = (*tap_)[frame];
-        f.insert(f.end(), values, values + n);
+        f.insert(f.end(), values.begin(), values.end());
     }
-    values_.push_back(values, n);
-    tokens_.push_back(TokenInfo{frame, (std::uint32_t)n});
+    tokens_.push_back(std::move(values));
     occupancy_ += (std::uint64_t)words_per_token_;
     words_written_ += (std::uint64_t)words_per_token_;
     max_occupancy_ = std::max(max_occupancy_, occupancy_);
     traced();
     if (reader_waiting_) written_.notify(sc_core::SC_ZERO_TIME);
+}
+
+bool FifoChannel::try_write(std::uint32_t frame, const std::int64_t* values, std::size_t n, Activity& writer) {
+    if (!room(writer)) return false;
+    kernels::Frame f = spare();
+    f.assign(values, values + n);
+    enqueue(frame, std::move(f));
+    return true;
+}
+
+bool FifoChannel::try_write(std::uint32_t frame, kernels::Frame& values, Activity& writer) {
+    if (!room(writer)) return false;
+    kernels::Frame f = spare();
+    f.swap(values);
+    enqueue(frame, std::move(f));
     return true;
 }
 
@@ -38,9 +63,12 @@ bool FifoChannel::try_read(Activity& reader, StageState waiting_state, kernels::
         return false;
     }
     reader_waiting_ = false;
-    const TokenInfo t = tokens_.front();
-    tokens_.pop_front(1, nullptr);
-    values_.pop_front(t.values, values_out);
+    kernels::Frame& t = tokens_.front();
+    if (values_out && values_out->empty()) t.swap(*values_out);
+    else if (values_out) values_out->insert(values_out->end(), t.begin(), t.end());
+    t.clear();
+    spare_.push_back(std::move(t));
+    tokens_.pop_front();
     occupancy_ -= (std::uint64_t)words_per_token_;
     traced();
     if (writer_waiting_) read_.notify(sc_core::SC_ZERO_TIME);

@@ -8,22 +8,15 @@
 #include <systemc>
 
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
 #include "kernels/kernel_common.hpp"
 #include "systemc/activity.hpp"
-#include "systemc/ring.hpp"
 #include "trace/vcd_writer.hpp"
 
 namespace hls4pc::systemc {
-
-// A token's record: its frame and how many values it carries (0 in timing-only runs). The
-// values themselves sit in the channel's value ring, in token order (no allocation a token).
-struct TokenInfo {
-    std::uint32_t frame = 0;
-    std::uint32_t values = 0;
-};
 
 class FifoChannel {
 public:
@@ -36,9 +29,13 @@ public:
     // read (next_trigger) and returns false: the process returns and tries again when it
     // is triggered. The same waits, in the same order, as a blocking write in a thread.
     bool try_write(std::uint32_t frame, const std::int64_t* values, std::size_t n, Activity& writer);
+    // The same with a token that is all of *values: the buffer itself is queued (no copy)
+    // and *values left an empty recycled buffer.
+    bool try_write(std::uint32_t frame, kernels::Frame& values, Activity& writer);
     // Likewise: dequeues the oldest token (its values appended to *values_out, dropped when
-    // it is nullptr) and returns true; when empty, marks the reader `waiting_state` on this
-    // FIFO, waits for a write and returns false.
+    // it is nullptr; an empty *values_out takes the token's buffer itself) and returns
+    // true; when empty, marks the reader `waiting_state` on this FIFO, waits for a write
+    // and returns false.
     bool try_read(Activity& reader, StageState waiting_state, kernels::Frame* values_out);
 
     const std::string& name() const { return name_; }
@@ -60,14 +57,21 @@ public:
 
 private:
     bool fits() const { return occupancy_ == 0 || depth_ == 0 || occupancy_ + (std::uint64_t)words_per_token_ <= depth_; }
+    bool room(Activity& writer);  // fits(), or the writer waits
+    void enqueue(std::uint32_t frame, kernels::Frame&& values);
+    kernels::Frame spare();       // an empty buffer, recycled when one is
     void traced() {
         if (vcd_) vcd_->change(now_cycles(), vcd_var_, occupancy_);
     }
     std::string name_;
     int words_per_token_;
     std::uint64_t depth_;
-    Ring<TokenInfo> tokens_;
-    Ring<std::int64_t> values_;  // the values of the queued tokens, oldest first
+    // The queued tokens' values, oldest first (empty in timing-only runs). A buffer a token,
+    // handed on whole where the writer's token is a whole buffer and the reader has no
+    // values pending (a pixel-wise stage's step): the values are then never copied. The
+    // buffers stay with the channel (spare_), so a warm channel allocates nothing.
+    std::deque<kernels::Frame> tokens_;
+    std::vector<kernels::Frame> spare_;
     // The writer (reader) waits for a read (write): the events are notified only then (a
     // notification nobody waits for wakes nobody; a process that starts waiting later
     // checks its condition first, so no wake-up is ever lost). One writer, one reader.

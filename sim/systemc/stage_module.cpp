@@ -111,12 +111,16 @@ bool StageModule::write_token(std::size_t p) {
         if (!kernel_) {
             if (!fifo->try_write((std::uint32_t)frame_, nullptr, 0, activity_)) return false;
         } else {
+            auto& box = outbox_[p];
             const std::size_t v = (std::size_t)out_[p].values_per_token;
-            if (outbox_pos_[p] + v > outbox_[p].size())
+            if (outbox_pos_[p] + v > box.size())
                 throw std::logic_error(activity_.name() + ": the latency model writes a token the kernel did not produce");
-            // (try_write() copies the values; the outbox is not touched while this waits.)
-            if (!fifo->try_write((std::uint32_t)frame_, outbox_[p].data() + outbox_pos_[p], v, activity_)) return false;
-            outbox_pos_[p] += v;
+            if (outbox_pos_[p] == 0 && box.size() == v) {  // the token is the whole outbox: hand it on
+                if (!fifo->try_write((std::uint32_t)frame_, box, activity_)) return false;
+            } else {
+                if (!fifo->try_write((std::uint32_t)frame_, box.data() + outbox_pos_[p], v, activity_)) return false;
+                outbox_pos_[p] += v;
+            }
         }
     }
     ++tokens_out_;
