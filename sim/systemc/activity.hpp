@@ -16,8 +16,11 @@ namespace hls4pc::systemc {
 
 class FifoChannel;
 
-inline std::uint64_t now_cycles() { return (std::uint64_t)sc_core::sc_time_stamp().value() / 1000; }  // 1 cycle = 1 ns
-inline sc_core::sc_time cycles(std::uint64_t n) { return sc_core::sc_time((double)n, sc_core::SC_NS); }
+// 1 cycle = 1 ns = 1000 units of SystemC's default resolution (1 ps). cycles() builds the
+// time from its integer value: the same time as sc_time(n, SC_NS), without the double
+// arithmetic and resolution lookup of that constructor (a wait every step).
+inline std::uint64_t now_cycles() { return (std::uint64_t)sc_core::sc_time_stamp().value() / 1000; }
+inline sc_core::sc_time cycles(std::uint64_t n) { return sc_core::sc_time::from_value((sc_dt::uint64)n * 1000); }
 
 class Activity {
 public:
