@@ -90,9 +90,11 @@ void StageModule::resume() {
 
 void StageModule::compute() {
     if (!kernel_ || (pending_[0].empty() && pending_[1].empty())) return;
-    std::array<const kernels::Frame*, 2> in{nullptr, nullptr};
-    for (std::size_t p = 0; p < in_.size(); ++p) in[p] = &pending_[p];
-    kernel_->run(in, kernel_out_, per_frame_[frame_]);
+    // The pending values are read by nobody after the call (the FIFO's tap keeps its own
+    // copy): the kernel may consume them, as in the functional pipeline (run_owned: split
+    // and DWC move their input instead of copying it, and the DWC leaves the raw check to
+    // its consumer, which checks its inputs itself).
+    kernel_->run_owned(pending_, kernel_out_, per_frame_[frame_]);
     for (std::size_t p = 0; p < out_.size(); ++p) {
         if (!out_[p].fifo) continue;
         auto& box = outbox_[p];
