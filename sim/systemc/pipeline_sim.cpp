@@ -4,7 +4,10 @@
 
 #include <memory>
 #include <sstream>
+#include <variant>
+#include <vector>
 
+#include "kernels/mvau.hpp"
 #include "systemc/fifo_channel.hpp"
 #include "systemc/source_sink.hpp"
 #include "systemc/stage_module.hpp"
@@ -20,6 +23,39 @@ namespace {
 void fresh_context() {
     sc_core::sc_curr_simcontext = new sc_core::sc_simcontext();
     sc_core::sc_default_global_context = sc_core::sc_curr_simcontext;
+}
+
+// The MVAU kernels of the last simulation with data, kept for the next one: an MVAU's
+// engine plans its fast path from the weights when it is built (a fifth of a one-frame
+// run), and a caller that simulates the same graph again (a benchmark, repeated runs)
+// need not pay that twice. A kernel depends only on its config and weights, and keeps
+// nothing from one call to the next but scratch buffers; one is reused only for the very
+// same weights (held here, so their address cannot come back as other weights) and an
+// equal config. Only the last simulation's are kept, so memory stays bounded.
+struct KeptKernel {
+    std::shared_ptr<const kernels::MvauWeights> weights;
+    kernels::MvauConfig config;
+    std::unique_ptr<functional::StageKernel> kernel;
+};
+std::vector<KeptKernel>& kept_kernels() {
+    static std::vector<KeptKernel> kept;
+    return kept;
+}
+
+bool same_mvau(const kernels::MvauConfig& a, const kernels::MvauConfig& b) {
+    static_assert(sizeof(kernels::MvauConfig) == 20 + 6 * sizeof(fx::Format),
+                  "a field was added to MvauConfig: compare it here too");
+    return a.variant == b.variant && a.in_channels == b.in_channels && a.out_channels == b.out_channels &&
+           a.pe == b.pe && a.simd == b.simd && a.input == b.input && a.weight == b.weight && a.bias == b.bias &&
+           a.mul == b.mul && a.acc == b.acc && a.output == b.output;
+}
+
+std::unique_ptr<functional::StageKernel> stage_kernel(const graph::StageNode& s) {
+    const auto* cfg = std::get_if<kernels::MvauConfig>(&s.config);
+    if (cfg && s.weights)
+        for (auto& k : kept_kernels())
+            if (k.kernel && k.weights == s.weights && same_mvau(k.config, *cfg)) return std::move(k.kernel);
+    return functional::make_stage_kernel(s);
 }
 
 std::string describe_wait(const Activity& a, std::uint64_t words_per_token_hint) {
@@ -67,7 +103,7 @@ SimResult simulate(const graph::Graph& g, const std::vector<std::uint64_t>& dept
             out.push_back(c >= 0 ? PortBinding{fifos[c].get(), g.channels[c].values_per_token} : PortBinding{});
         const std::string sc_name = systemc_name(s.name);
         modules.push_back(std::make_unique<StageModule>(sc_core::sc_module_name(sc_name.c_str()), s.name, timing::stage_schedule(g, (int)i),
-                                                        with_data ? functional::make_stage_kernel(s) : nullptr,
+                                                        with_data ? stage_kernel(s) : nullptr,
                                                         std::move(in), std::move(out), opt.frames));
     }
     auto sink = std::make_unique<SinkModule>("sink", fifos[g.output_channel].get(),
@@ -165,6 +201,15 @@ SimResult simulate(const graph::Graph& g, const std::vector<std::uint64_t>& dept
         for (std::uint64_t f = 0; f < kept; ++f)
             for (std::size_t i = 0; i < g.channels.size(); ++i)
                 if (f < taps[i].size()) result.captured_streams[f][i] = taps[i][f];
+    }
+    if (with_data) {
+        auto& kept = kept_kernels();
+        kept.clear();
+        for (std::size_t i = 0; i < modules.size(); ++i) {
+            const auto& s = g.stages[i];
+            if (const auto* cfg = std::get_if<kernels::MvauConfig>(&s.config); cfg && s.weights)
+                kept.push_back(KeptKernel{s.weights, *cfg, modules[i]->release_kernel()});
+        }
     }
     // Modules go while their context is current.
     sink.reset();

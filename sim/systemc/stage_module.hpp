@@ -51,6 +51,7 @@ public:
     std::uint64_t tokens_in() const { return tokens_in_; }
     std::uint64_t tokens_out() const { return tokens_out_; }
     const timing::FrameSchedule& schedule() const { return schedule_; }
+    std::unique_ptr<functional::StageKernel> release_kernel() { return std::move(kernel_); }  // after the run
 
 private:
     void resume();                  // the SC_METHOD

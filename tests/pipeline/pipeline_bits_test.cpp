@@ -88,3 +88,32 @@ TEST_CASE("the frame-0 streams of a run are the functional path's streams", "[pi
     }
     CHECK(r.captured_streams[0][g.input_channel] == clouds[0]);
 }
+
+TEST_CASE("a second simulation reuses the first one's MVAU kernels only for the same weights", "[pipeline][bits]") {
+    testsupport::ScratchDir dir("bits-kept-kernels");
+    const auto m = graph::load_model_spec(testsupport::write_text(dir, "model.yaml", testsupport::tiny_model_yaml()));
+    const auto h = graph::load_hw_spec(testsupport::write_text(dir, "hw.yaml", testsupport::tiny_hw_yaml()));
+    graph::BuildOptions other_seed;
+    other_seed.seed = 2;
+    const auto g = graph::build_graph(m, h), g2 = graph::build_graph(m, h, other_seed);
+    const auto clouds = io::synthetic_clouds(2, g.points, g.point_format, 9);
+    const auto depths = systemc::resolve_depths(g);
+    const auto run = [&](const graph::Graph& graph) {
+        systemc::SimOptions o;
+        o.frames = 2;
+        o.clouds = &clouds;
+        const auto r = systemc::simulate(graph, depths, o);
+        REQUIRE(r.completed);
+        return r;
+    };
+    const auto first = run(g), again = run(g), other = run(g2);  // again: g's kernels kept
+    const auto reference = functional::run_functional(g, clouds, 1), reference2 = functional::run_functional(g2, clouds, 1);
+    CHECK(again.end_cycle == first.end_cycle);
+    for (std::size_t f = 0; f < 2; ++f) {
+        CHECK(first.frames[f].scores == reference[f].scores);
+        CHECK(again.frames[f].scores == reference[f].scores);
+        CHECK(other.frames[f].scores == reference2[f].scores);
+    }
+    CHECK(reference[0].scores != reference2[0].scores);  // the other weights do change the bits
+    for (std::size_t i = 0; i < g.stages.size(); ++i) CHECK(again.stages[i].counters.overflows == first.stages[i].counters.overflows);
+}
