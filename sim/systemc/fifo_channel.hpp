@@ -68,8 +68,9 @@ private:
     std::uint64_t depth_;
     // The queued tokens' values, oldest first (empty in timing-only runs). A buffer a token,
     // handed on whole where the writer's token is a whole buffer and the reader has no
-    // values pending (a pixel-wise stage's step): the values are then never copied. The
-    // buffers stay with the channel (spare_), so a warm channel allocates nothing.
+    // values pending (a pixel-wise stage's step): the values are then never copied. Read
+    // tokens' buffers are kept for the next writes (spare_), so a warm channel allocates
+    // a buffer only to hold more tokens than it has held before.
     std::deque<kernels::Frame> tokens_;
     std::vector<kernels::Frame> spare_;
     // The writer (reader) waits for a read (write): the events are notified only then (a
