@@ -18,24 +18,25 @@
 
 namespace hls4pc::systemc {
 
-// A token's record: its frame and how many values it carries (0 in timing-only runs). The
-// values themselves sit in the channel's value ring, in token order (no allocation a token).
-struct TokenInfo {
-    std::uint32_t frame = 0;
-    std::uint32_t values = 0;
-};
-
 class FifoChannel {
 public:
     // depth_words 0 = unbounded.
     FifoChannel(std::string name, int words_per_token, std::uint64_t depth_words);
 
-    // Blocks (stalled on output) while full, then enqueues one token of frame `frame` with
-    // the n values at `values` (copied).
-    void write(std::uint32_t frame, const std::int64_t* values, std::size_t n, Activity& writer);
-    // Blocks while empty, then dequeues the oldest token: its values are appended to
-    // *values_out (dropped when it is nullptr); returns its frame and size.
-    TokenInfo read(Activity& reader, StageState waiting_state, kernels::Frame* values_out);
+    // For the SC_METHOD modules, which cannot block: when the token fits, enqueues one token
+    // of frame `frame` with the n values at `values` (copied) and returns true; when the FIFO
+    // is full, marks the writer stalled on output, makes the calling process wait for a
+    // read (next_trigger) and returns false: the process returns and tries again when it
+    // is triggered. The same waits, in the same order, as a blocking write in a thread.
+    bool try_write(std::uint32_t frame, const std::int64_t* values, std::size_t n, Activity& writer);
+    // The same with a token that is all of *values: the buffer itself is queued (no copy)
+    // and *values left an empty recycled buffer.
+    bool try_write(std::uint32_t frame, kernels::Frame& values, Activity& writer);
+    // Likewise: dequeues the oldest token (its values appended to *values_out, dropped when
+    // it is nullptr; an empty *values_out takes the token's buffer itself) and returns
+    // true; when empty, marks the reader `waiting_state` on this FIFO, waits for a write
+    // and returns false.
+    bool try_read(Activity& reader, StageState waiting_state, kernels::Frame* values_out);
 
     const std::string& name() const { return name_; }
     std::uint64_t occupancy() const { return occupancy_; }
@@ -56,20 +57,26 @@ public:
 
 private:
     bool fits() const { return occupancy_ == 0 || depth_ == 0 || occupancy_ + (std::uint64_t)words_per_token_ <= depth_; }
+    bool room(Activity& writer);  // fits(), or the writer waits
+    void enqueue(std::uint32_t frame, kernels::Frame&& values);
+    kernels::Frame spare();       // an empty buffer, recycled when one is
     void traced() {
         if (vcd_) vcd_->change(now_cycles(), vcd_var_, occupancy_);
     }
     std::string name_;
     int words_per_token_;
     std::uint64_t depth_;
-    std::deque<TokenInfo> tokens_;
-    // The values of the queued tokens, oldest first. A deque: it grows in small blocks from
-    // the heap (freed blocks are reused), never by copying or zero-filling one big array.
-    std::deque<std::int64_t> values_;
-    // Processes blocked in write()/read(): the events are notified only when one waits
-    // (a notification nobody waits for wakes nobody; a process that starts waiting later
-    // re-checks its condition first, so no wake-up is ever lost).
-    int writers_waiting_ = 0, readers_waiting_ = 0;
+    // The queued tokens' values, oldest first (empty in timing-only runs). A buffer a token,
+    // handed on whole where the writer's token is a whole buffer and the reader has no
+    // values pending (a pixel-wise stage's step): the values are then never copied. Read
+    // tokens' buffers are kept for the next writes (spare_), so a warm channel allocates
+    // a buffer only to hold more tokens than it has held before.
+    std::deque<kernels::Frame> tokens_;
+    std::vector<kernels::Frame> spare_;
+    // The writer (reader) waits for a read (write): the events are notified only then (a
+    // notification nobody waits for wakes nobody; a process that starts waiting later
+    // checks its condition first, so no wake-up is ever lost). One writer, one reader.
+    bool writer_waiting_ = false, reader_waiting_ = false;
     std::uint64_t occupancy_ = 0, max_occupancy_ = 0, words_written_ = 0;
     sc_core::sc_event written_, read_;
     trace::VcdWriter* vcd_ = nullptr;
