@@ -181,6 +181,8 @@ int main(int argc, char** argv) {
     // Peak memory of one frame: the RSS high-water mark while a warm pipeline runs a frame,
     // over the RSS before it (the graph, the weights and the data are loaded already).
     functional::FunctionalPipeline fp(g);
+    std::printf("  functional fusion: %zu MVAU chains, %zu narrow hand-offs, %zu with their max-pool\n",
+                fp.fused_chains(), fp.narrow_handoffs(), fp.pooled_chains());
     fp.run_frame(clouds[0]);
     long peak_kib = -1, base_kib = status_kib("VmRSS:");
     if (reset_peak_rss()) {

@@ -9,6 +9,8 @@
 // (signed width <= bits(I), unsigned < bits(I)); rows of a matrix let a caller add a
 // per-column term (the MVAU's bias) without a division per value. src should capture by
 // value (it is copied; captures by reference are reloaded after every store to out).
+// convert_rows_into stores each result plus an offset into a narrower type and a row stride
+// (an integer GEMM's packed input, kernels/mvau_engine.hpp), the caller promising it fits.
 #pragma once
 
 #include <cstddef>
@@ -50,21 +52,31 @@ inline I quantize_int(I src, int drop) {
     return floor_val + (I)up;
 }
 
-template <Quant Q, bool Wrap, bool Rectify, class I, class Source>
+// Row r of the results, stored as O with an offset added.
+template <class O>
+struct RowSink {
+    O* base;
+    std::size_t stride;
+    std::int64_t offset;
+};
+
+template <Quant Q, bool Wrap, bool Rectify, class I, class Source, class O>
 std::uint64_t convert_rows_q(std::size_t rows, std::size_t cols, const Source& source, int src_frac,
-                             const Format& of, std::int64_t* out) {
+                             const Format& of, const RowSink<O> sink) {
     // A local copy: the stores to out cannot alias its captures then, so the loops vectorise
     // (through the caller's object every capture is reloaded after every store).
     const Source src = source;
     using U = std::make_unsigned_t<I>;
     constexpr int kBits = (int)sizeof(I) * 8;
     const int drop = src_frac - of.frac_bits();
+    const std::size_t stride = sink.stride;
+    const I off = (I)sink.offset;  // every result + off fits O (the caller's promise)
     std::uint64_t ovf = 0;
     if (drop < 0 || drop > kBits - 2) {  // unusual shapes: fx::convert as it is
         for (std::size_t r = 0; r < rows; ++r)
             for (std::size_t c = 0; c < cols; ++c) {
                 const std::int64_t v = convert((wide_t)src(r, c), src_frac, of, &ovf);
-                out[r * cols + c] = Rectify && v < 0 ? 0 : v;
+                sink.base[r * stride + c] = (O)((Rectify && v < 0 ? 0 : v) + sink.offset);
             }
         return ovf;
     }
@@ -75,20 +87,20 @@ std::uint64_t convert_rows_q(std::size_t rows, std::size_t cols, const Source& s
         const U mask = of.width >= kBits ? ~U(0) : (U)((U(1) << of.width) - 1);  // unsigned
         std::uint64_t changed = 0;
         for (std::size_t r = 0; r < rows; ++r) {
-            std::int64_t* orow = out + r * cols;
+            O* orow = sink.base + r * stride;
             if (of.is_signed) {
                 for (std::size_t c = 0; c < cols; ++c) {
                     const I q = quantize_int<Q, I>(src(r, c), drop);
                     const I v = (I)((U)q << up) >> up;
                     changed += v != q;
-                    orow[c] = Rectify && v < 0 ? 0 : v;
+                    orow[c] = (O)((Rectify && v < 0 ? 0 : v) + off);
                 }
             } else {
                 for (std::size_t c = 0; c < cols; ++c) {
                     const I q = quantize_int<Q, I>(src(r, c), drop);
                     const I v = (I)((U)q & mask);
                     changed += v != q;
-                    orow[c] = Rectify && v < 0 ? 0 : v;
+                    orow[c] = (O)((Rectify && v < 0 ? 0 : v) + off);
                 }
             }
         }
@@ -108,20 +120,20 @@ std::uint64_t convert_rows_q(std::size_t rows, std::size_t cols, const Source& s
         const bool zero = of.overflow == Overflow::SAT_ZERO;
         std::uint64_t changed = 0;
         for (std::size_t r = 0; r < rows; ++r) {
-            std::int64_t* orow = out + r * cols;
+            O* orow = sink.base + r * stride;
             if (zero) {
                 for (std::size_t c = 0; c < cols; ++c) {
                     const I q = quantize_int<Q, I>(src(r, c), drop);
                     const bool in = q >= lo && q <= hi;
                     changed += !in;
-                    orow[c] = in && !(Rectify && q < 0) ? q : 0;
+                    orow[c] = (O)((in && !(Rectify && q < 0) ? q : 0) + off);
                 }
             } else {
                 for (std::size_t c = 0; c < cols; ++c) {
                     const I q = quantize_int<Q, I>(src(r, c), drop);
                     const I v = q < lo ? lo : (q > hi ? hi : q);
                     changed += v != q;
-                    orow[c] = Rectify && v < 0 ? 0 : v;
+                    orow[c] = (O)((Rectify && v < 0 ? 0 : v) + off);
                 }
             }
         }
@@ -132,7 +144,7 @@ std::uint64_t convert_rows_q(std::size_t rows, std::size_t cols, const Source& s
             const I s = src(r, c);
             const I q = quantize_int<Q, I>(s, drop);
             const std::int64_t v = q >= lo && q <= hi ? q : convert((wide_t)s, src_frac, of, &ovf);
-            out[r * cols + c] = Rectify && v < 0 ? 0 : v;
+            sink.base[r * stride + c] = (O)((Rectify && v < 0 ? 0 : v) + sink.offset);
         }
     return ovf;
 }
@@ -144,15 +156,17 @@ inline bool raws_fit_int32(const Format& f) { return f.is_signed ? f.width <= 32
 
 // Rectify: every result then goes through max(result, 0) (a ReLU fused after the conversion:
 // the count is still the conversion's).
-template <class I, bool Rectify = false, class Source>
-std::uint64_t convert_rows(std::size_t rows, std::size_t cols, const Source& src, int src_frac, const Format& dst,
-                           std::int64_t* out) {
+template <class I, bool Rectify = false, class Source, class O>
+std::uint64_t convert_rows_into(std::size_t rows, std::size_t cols, const Source& src, int src_frac,
+                                const Format& dst, O* out, std::size_t out_stride, std::int64_t out_offset) {
     static_assert(std::is_same_v<I, std::int32_t> || std::is_same_v<I, std::int64_t>, "I: int32_t or int64_t");
+    static_assert(sizeof(O) <= sizeof(I) || std::is_same_v<O, std::int64_t>, "O: no wider than I, or int64_t");
     const bool wrap = dst.overflow == Overflow::WRAP;
+    const bulk_detail::RowSink<O> sink{out, out_stride, out_offset};
     auto run = [&](auto quant) {
         constexpr Quant Q = decltype(quant)::value;
-        return wrap ? bulk_detail::convert_rows_q<Q, true, Rectify, I>(rows, cols, src, src_frac, dst, out)
-                    : bulk_detail::convert_rows_q<Q, false, Rectify, I>(rows, cols, src, src_frac, dst, out);
+        return wrap ? bulk_detail::convert_rows_q<Q, true, Rectify, I>(rows, cols, src, src_frac, dst, sink)
+                    : bulk_detail::convert_rows_q<Q, false, Rectify, I>(rows, cols, src, src_frac, dst, sink);
     };
     switch (dst.quant) {
         case Quant::TRN: return run(std::integral_constant<Quant, Quant::TRN>{});
@@ -164,6 +178,12 @@ std::uint64_t convert_rows(std::size_t rows, std::size_t cols, const Source& src
         case Quant::RND_CONV: return run(std::integral_constant<Quant, Quant::RND_CONV>{});
     }
     return 0;  // unreachable: every mode is handled above
+}
+
+template <class I, bool Rectify = false, class Source>
+std::uint64_t convert_rows(std::size_t rows, std::size_t cols, const Source& src, int src_frac, const Format& dst,
+                           std::int64_t* out) {
+    return convert_rows_into<I, Rectify>(rows, cols, src, src_frac, dst, out, cols, 0);
 }
 
 }  // namespace hls4pc::fx

@@ -9,7 +9,7 @@
 
 namespace hls4pc::functional {
 
-FunctionalPipeline::FunctionalPipeline(const graph::Graph& g, bool fuse) : g_(g) {
+FunctionalPipeline::FunctionalPipeline(const graph::Graph& g, bool fuse, bool narrow) : g_(g) {
     // The kernels of fused stages are made only when a frame runs them one by one (streams
     // asked for): an MVAU engine's planning is a good part of a run's start.
     kernels_.resize(g.stages.size());
@@ -20,6 +20,19 @@ FunctionalPipeline::FunctionalPipeline(const graph::Graph& g, bool fuse) : g_(g)
                 ++fused_count_;
                 i += fused_[i]->stages() - 1;
             }
+    // The narrow hand-offs (functional/fused_mvau.hpp), once every chain is in place (each
+    // keeps a pointer to its reader's engine: fused_ is not resized after this).
+    handoff_to_.assign(g.stages.size(), -1);
+    prepacked_.assign(g.stages.size(), false);
+    for (std::size_t i = 0; narrow && i < fused_.size(); ++i) {
+        if (!fused_[i]) continue;
+        const int j = fused_[i]->narrow_reader(g);
+        if (j > (int)i && fused_[(std::size_t)j] && fused_[i]->hand_off_to(*fused_[(std::size_t)j])) {
+            handoff_to_[i] = j;
+            prepacked_[(std::size_t)j] = true;
+            ++handoff_count_;
+        }
+    }
 }
 
 StageKernel& FunctionalPipeline::kernel(std::size_t i) {
@@ -40,6 +53,10 @@ Frame FunctionalPipeline::take_buffer(int channel) {
         const std::size_t a = pool_[k].size(), b = pool_[best].size();
         if (b >= need ? (a >= need && a < b) : a > b) best = k;
     }
+    // A small stream does not take a buffer many times its size: shrunk, that buffer would
+    // be zero-filled again up to its size by the next large stream that takes it. A new
+    // small one costs less.
+    if (pool_[best].size() > 4 * need + 4096) return Frame();
     Frame f;
     f.swap(pool_[best]);
     pool_[best].swap(pool_.back());
@@ -71,14 +88,26 @@ FrameResult FunctionalPipeline::run_frame(const Frame& points, std::vector<Frame
         const auto& s = g_.stages[i];
         if (!streams && fused_[i]) {  // MVAU + requant (+ ReLU) in one pass; inputs consumed
             FusedMvau& f = *fused_[i];
-            Frame out = take_buffer(f.output_channel());
+            Frame out = f.hands_off() ? Frame() : take_buffer(f.output_channel());
             Frame& in = values[s.inputs[0]];
-            const std::vector<std::int64_t>* neighbours = nullptr;
-            if (f.grouper_stage() >= 0 && f.grouper_stage() == last_grouper_)
-                neighbours = &r.grouping.back().neighbours;
-            f.run(in, out, &r.counters[i], neighbours);
+            if (prepacked_[i]) {  // the chain handing off to this one wrote its input
+                const auto& ch = g_.channels[(std::size_t)s.inputs[0]];
+                const auto& cfg = std::get<kernels::MvauConfig>(s.config);
+                f.run_prepacked((std::size_t)(ch.tokens_per_frame * (std::uint64_t)ch.values_per_token) /
+                                    (std::size_t)cfg.in_channels,
+                                out, &r.counters[i]);
+            } else {
+                const std::vector<std::int64_t>* neighbours = nullptr;
+                if (f.grouper_stage() >= 0 && f.grouper_stage() == last_grouper_)
+                    neighbours = &r.grouping.back().neighbours;
+                f.run(in, out, &r.counters[i], neighbours);
+            }
             if (in.capacity()) pool_.push_back(std::move(in));
             in = Frame();
+            if (handoff_to_[i] >= 0) {  // no output frame; the DWCs up to the reader count nothing
+                i = (std::size_t)handoff_to_[i] - 1;
+                continue;
+            }
             values[f.output_channel()].swap(out);
             if (out.capacity()) pool_.push_back(std::move(out));
             i += f.stages() - 1;

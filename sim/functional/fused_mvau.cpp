@@ -1,6 +1,7 @@
 #include "functional/fused_mvau.hpp"
 
 #include "kernels/arith_common.hpp"
+#include "kernels/maxpool.hpp"
 #include "kernels/relu.hpp"
 #include "kernels/requant.hpp"
 
@@ -87,7 +88,29 @@ std::optional<FusedMvau> FusedMvau::at(const graph::Graph& g, std::size_t first)
         }
     }
     FusedMvau f(fused, *m.weights, count, out_channel);
-    if (count > 2) f.rectified_ = f.engine_.set_rectify(true);  // the ReLU inside Q_Out's pass
+    f.output_format_ = count > 2 ? std::get<kernels::ReluConfig>(g.stages[first + count - 1].config).output
+                                 : rc->output;
+    if (count > 2) {
+        f.relu_offset_ = count - 1;
+        f.rectified_ = f.engine_.set_rectify(true);  // the ReLU inside Q_Out's pass
+    }
+    // A max-pool reading the chain's output: folded into the conversion pass when it is
+    // max() alone (Q_Out the identity, no raw check that can fail) over whole windows.
+    const std::size_t p_at = first + count;
+    if ((count == 2 || f.rectified_) && p_at < g.stages.size()) {
+        const auto& p = g.stages[p_at];
+        const auto* pc = std::get_if<kernels::MaxPoolConfig>(&p.config);
+        if (pc && p.inputs.size() == 1 && p.outputs.size() == 1 && p.inputs[0] == out_channel &&
+            only_reader(g, out_channel, p_at) && pc->channels == mc->out_channels && pc->window > 0 &&
+            p.pixels_in % pc->window == 0 && kernels::holds_exactly(pc->input, f.output_format_) &&
+            kernels::holds_exactly(pc->output, pc->input) &&
+            f.engine_.set_output_window_max((std::size_t)pc->window)) {
+            f.stage_count_ = count + 1;
+            f.output_channel_ = p.outputs[0];
+            f.output_format_ = pc->output;
+            f.pooled_ = true;
+        }
+    }
     int D = 0;
     const int grouper = grouper_behind(g, m.inputs[0], &D);
     if (grouper >= 0 && 2 * D == mc->in_channels && f.engine_.has_halves()) {
@@ -122,15 +145,54 @@ void FusedMvau::run(const Frame& in, Frame& out, StageCounters* counters, const 
     } else {
         engine_.run(in, out, &m);
     }
-    const bool relu = stage_count_ > 2;
-    if (relu && !rectified_)
+    attribute(m, out, counters);
+}
+
+void FusedMvau::attribute(kernels::MvauCounters m, Frame& out, StageCounters* counters) const {
+    if (relu_offset_ && !rectified_)
         for (auto& v : out) v = v < 0 ? 0 : v;
     kernels::RequantCounters q;
     q.output = m.output;  // Q_Req's overflows: the requant stage's
     m.output = 0;         // Q_Output held every accumulator exactly
     counters[0].add(m.overflows());
     counters[1].add(q.overflows());
-    if (relu) counters[stage_count_ - 1].add(kernels::ReluCounters{}.overflows());  // (a DWC counts nothing)
+    // (a DWC counts nothing; the ReLU and a fused max-pool convert nothing)
+    if (relu_offset_) counters[relu_offset_].add(kernels::ReluCounters{}.overflows());
+    if (pooled_) counters[stage_count_ - 1].add(kernels::MaxPoolCounters{}.overflows());
+}
+
+int FusedMvau::narrow_reader(const graph::Graph& g) const {
+    int channel = output_channel_;
+    for (int hops = 0; hops < 8; ++hops) {
+        int reader = -1;
+        for (std::size_t i = 0; i < g.stages.size() && reader < 0; ++i)
+            if (only_reader(g, channel, i)) reader = (int)i;
+        if (reader < 0) return -1;
+        const auto& st = g.stages[(std::size_t)reader];
+        const auto* dc = std::get_if<kernels::DwcConfig>(&st.config);
+        if (!dc) return st.kind() == "mvau" && st.inputs.size() == 1 ? reader : -1;
+        // A DWC checks its raws against its lane format: not running it is the same only
+        // when every raw reaching it is one of that format.
+        if (st.inputs.size() != 1 || st.outputs.size() != 1 || !kernels::holds_exactly(dc->format, output_format_))
+            return -1;
+        channel = st.outputs[0];
+    }
+    return -1;
+}
+
+bool FusedMvau::hand_off_to(FusedMvau& next) {
+    // A ReLU the engine does not apply would need the int64 frame.
+    if (next.grouper_stage_ >= 0 || (relu_offset_ && !rectified_) || pooled_) return false;
+    if (!(next.engine_.config().input == output_format_) && !kernels::holds_exactly(next.engine_.config().input, output_format_))
+        return false;
+    hands_off_ = engine_.set_output_into(&next.engine_);
+    return hands_off_;
+}
+
+void FusedMvau::run_prepacked(std::size_t pixels, Frame& out, StageCounters* counters) {
+    kernels::MvauCounters m;
+    engine_.run_prepacked(pixels, out, &m);
+    attribute(m, out, counters);
 }
 
 }  // namespace hls4pc::functional

@@ -113,7 +113,7 @@ std::vector<std::int64_t> read_ints(const H5::Group& g, const std::string& name,
 }
 
 std::vector<float> read_floats(const H5::Group& g, const std::string& name, const std::vector<hsize_t>& shape,
-                               const std::string& file, const std::string& where) {
+                               const std::string& file, const std::string& where, bool values = true) {
     H5::DataSet d = open_dataset(g, name, file, where);
     if (d.getTypeClass() != H5T_FLOAT) fail(file, where + "/" + name, "expected a float dataset");
     const auto dims = dims_of(d);
@@ -122,6 +122,7 @@ std::vector<float> read_floats(const H5::Group& g, const std::string& name, cons
     if (shape.empty() && dims.size() != 1)
         fail(file, where + "/" + name, "shape " + dims_text(dims) + ", expected one dimension [D]");
     const std::size_t n = checked_elements(dims, file, where + "/" + name);
+    if (!values) return {};
     if (n > 0 && never_written(d))
         fail(file, where + "/" + name, "shape " + dims_text(dims) + " but no stored values (declared, never written)");
     std::vector<float> v(n);
@@ -143,7 +144,7 @@ void check_raws(const std::vector<std::int64_t>& raws, const fx::Format& f, cons
 
 }  // namespace
 
-WeightsFile load_weights_file(const std::string& path) {
+WeightsFile load_weights_file(const std::string& path, const WeightsReadOptions& options) {
     silence_hdf5();
     if (!std::filesystem::exists(path)) throw InputError(path + ": no such weights file");
     WeightsFile w;
@@ -186,8 +187,10 @@ WeightsFile load_weights_file(const std::string& path) {
             l.bias = read_ints(g, "bias", {wd[0]}, path, where);
             check_raws(l.weight, l.weight_format, path, where + "/weight");
             check_raws(l.bias, l.bias_format, path, where + "/bias");
-            if (g.nameExists("weight_float")) l.weight_float = read_floats(g, "weight_float", wd, path, where);
-            if (g.nameExists("bias_float")) l.bias_float = read_floats(g, "bias_float", {wd[0]}, path, where);
+            if (g.nameExists("weight_float"))
+                l.weight_float = read_floats(g, "weight_float", wd, path, where, options.floats);
+            if (g.nameExists("bias_float"))
+                l.bias_float = read_floats(g, "bias_float", {wd[0]}, path, where, options.floats);
             w.layers[name] = std::move(l);
         }
         if (root.nameExists("geo")) {

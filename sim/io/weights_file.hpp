@@ -43,8 +43,15 @@ struct WeightsFile {
 // 64 Mi, far above any layer of the models here (512 x 256).
 inline constexpr unsigned long long kMaxWeightsPerDataset = 1ull << 26;
 
+struct WeightsReadOptions {
+    // false: the float arrays (weight_float, bias_float) are checked for type and shape but
+    // not read (layers keep them empty): for runs that use the raws alone, whose start-up
+    // the reading of float originals would double.
+    bool floats = true;
+};
+
 // Throws InputError naming the file, the dataset or attribute, and what is wrong.
-WeightsFile load_weights_file(const std::string& path);
+WeightsFile load_weights_file(const std::string& path, const WeightsReadOptions& options = {});
 // Atomic: the file appears complete or not at all.
 void write_weights_file(const std::string& path, const WeightsFile& w);
 

@@ -187,19 +187,21 @@ public:
     // the same values and counts as d2(i) for i = 0..N-1.
     void d2_all(std::int32_t* out, DistanceCounts& counts) const {
         counts.coordinate += coord_ovf_total_;
-        const int F = acc_.frac_bits();
+        // Locals, not members, in the loops: a store to out may alias *this (an int32 out
+        // and the int n_), which would reload n_ every value and keep the loops scalar.
+        const int F = acc_.frac_bits(), n = n_;
         const std::int32_t* xs = xyz32_.data();
-        const std::int32_t *ys = xs + n_, *zs = ys + n_;
+        const std::int32_t *ys = xs + n, *zs = ys + n;
         if (narrow_) {
             const std::int32_t cx = (std::int32_t)center_raw_[0], cy = (std::int32_t)center_raw_[1],
                                cz = (std::int32_t)center_raw_[2];
-            for (int i = 0; i < n_; ++i) {
+            for (int i = 0; i < n; ++i) {
                 const std::int32_t dx = xs[i] - cx, dy = ys[i] - cy, dz = zs[i] - cz;
                 out[i] = (dx * dx + dy * dy + dz * dz) >> F;
             }
         } else {
             const std::int64_t cx = center_raw_[0], cy = center_raw_[1], cz = center_raw_[2];
-            for (int i = 0; i < n_; ++i) {
+            for (int i = 0; i < n; ++i) {
                 const std::int64_t dx = xs[i] - cx, dy = ys[i] - cy, dz = zs[i] - cz;
                 out[i] = (std::int32_t)((dx * dx + dy * dy + dz * dz) >> F);
             }

@@ -1,6 +1,7 @@
 #include "kernels/knn.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <memory>
 
 #include "util/error.hpp"
@@ -137,9 +138,16 @@ struct EngineT final : KnnEngine::Impl {
     // same selection and insertion as above on int32 raws (acc is at most 32 bits wide, so
     // every distance, INF and the float-swapped value are int32). Selection: the strict
     // "<" scan from i = k with best = INF picks the first position holding the minimum of
-    // dist[k..N-1] when that minimum is below INF, and nothing (b = k, a hazard) otherwise;
-    // computing the minimum first (a vectorised reduction), then its first position, gives
-    // the same b.
+    // dist[k..N-1] when that minimum is below INF, and nothing (b = k, a hazard) otherwise.
+    // That minimum and its first position come from the minima of blocks of kBlock
+    // positions (of the positions >= k): the first block holding the minimum, then the
+    // first position in it. A step changes only positions k and b, so only their blocks'
+    // minima are recomputed: O(N / kBlock + kBlock) a step, not O(N).
+    static constexpr int kBlock = 16;
+    static std::int32_t block_min(const std::int32_t* dist, int from, int to, std::int32_t m) {
+        for (int i = from; i < to; ++i) m = dist[i] < m ? dist[i] : m;
+        return m;
+    }
     void neighbours_fast(std::vector<std::int64_t>& out, KnnCounters& c) {
         const int n = cfg_.N, k_max = cfg_.K;
         std::int32_t* dist = dist32_.data();
@@ -148,11 +156,23 @@ struct EngineT final : KnnEngine::Impl {
         if (cfg_.sort == KnnSort::Selection) {
             std::int32_t* idx = idx32_.data();
             for (int i = 0; i < n; ++i) idx[i] = i;
+            const int blocks = (n + kBlock - 1) / kBlock;
+            bmin_.resize((std::size_t)blocks);
+            constexpr std::int32_t kTop = std::numeric_limits<std::int32_t>::max();
+            auto refresh = [&](int blk, int from) {  // block blk's minimum over positions >= from
+                const int lo = std::max(blk * kBlock, from), hi = std::min(n, (blk + 1) * kBlock);
+                bmin_[(std::size_t)blk] = block_min(dist, lo, hi, kTop);
+            };
+            for (int blk = 0; blk < blocks; ++blk) refresh(blk, 0);
             for (int k = 0; k < k_max; ++k) {
-                std::int32_t m = dist[k];
-                for (int i = k + 1; i < n; ++i) m = dist[i] < m ? dist[i] : m;
+                const int kb = k / kBlock;
+                std::int32_t m = kTop;
+                for (int blk = kb; blk < blocks; ++blk) m = bmin_[(std::size_t)blk] < m ? bmin_[(std::size_t)blk] : m;
                 int b = k;
                 if (m < inf) {
+                    int blk = kb;
+                    while (bmin_[(std::size_t)blk] != m) ++blk;
+                    b = std::max(k, blk * kBlock);
                     while (dist[b] != m) ++b;
                 } else {
                     ++c.inf_hazard;
@@ -162,6 +182,8 @@ struct EngineT final : KnnEngine::Impl {
                 dist[b] = cfg_.float_swap ? (std::int32_t)through_float(tmp, &c.float_swap) : tmp;
                 std::swap(idx[k], idx[b]);
                 out.push_back(idx[k]);
+                refresh(kb, k + 1);  // position k leaves the scan
+                if (b / kBlock != kb) refresh(b / kBlock, k + 1);
             }
         } else {
             insertion_reset();
@@ -176,7 +198,7 @@ struct EngineT final : KnnEngine::Impl {
     std::vector<D> dist_, kd_;
     std::vector<std::int64_t> idx_, ki_;
     std::vector<std::uint8_t> kf_;
-    std::vector<std::int32_t> dist32_, idx32_;
+    std::vector<std::int32_t> dist32_, idx32_, bmin_;
 };
 
 }  // namespace

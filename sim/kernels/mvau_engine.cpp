@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstring>
+#include <stdexcept>
 #include <type_traits>
 
 #include "fixed/convert_bulk.hpp"
@@ -342,7 +343,7 @@ void MvauEngine::run_gemm(const std::int64_t* in, std::size_t pixels, std::int64
     Y.noalias() = X * Wt;
 
     // Every partial sum was an exactly held integer: Y is the exact sum of raw products.
-    finish_outputs(y.data(), pixels, out, cnt);
+    finish_outputs(y.data(), 0, pixels, out, cnt);
 }
 
 template <class T, class Kernel>
@@ -354,7 +355,7 @@ void MvauEngine::run_integer(const Kernel& k, std::vector<T>& x, std::int64_t of
     if (y_i32_.size() < n_out) y_i32_.resize(n_out);
     const std::int64_t lo = cfg_.input.min_raw(), hi = cfg_.input.max_raw();
     std::int64_t mn = lo, mx = hi;
-    for (std::size_t p = 0; p < pixels; ++p) {
+    for (std::size_t p = 0; in && p < pixels; ++p) {
         const std::int64_t* xp = in + p * C_in;
         T* t = x.data() + p * xs;
         for (std::size_t c = 0; c < C_in; ++c) {
@@ -366,105 +367,25 @@ void MvauEngine::run_integer(const Kernel& k, std::vector<T>& x, std::int64_t of
         }
     }
     if (mn < lo || mx > hi) check_input(in, n_in);  // throws with the first bad raw
-    k.run(x.data(), pixels, y_i32_.data());
-    finish_outputs(y_i32_.data(), pixels, out, cnt);
+    // A chunk of rows at a time: its sums are converted while they are still in L1.
+    const std::size_t chunk = chunk_rows();
+    if (y_i32_.size() < chunk * (std::size_t)cfg_.out_channels) y_i32_.resize(chunk * (std::size_t)cfg_.out_channels);
+    for (std::size_t p0 = 0; p0 < pixels; p0 += chunk) {
+        const std::size_t n = std::min(chunk, pixels - p0);
+        k.run(x.data() + p0 * xs, n, y_i32_.data());
+        finish_outputs(y_i32_.data(), p0, n, out, cnt);
+    }
+}
+
+std::size_t MvauEngine::chunk_rows() const {
+    // About 16 KiB of int32 sums (half of a 32 KiB L1), whole 4-row blocks of the kernels.
+    const std::size_t rows = 4096 / (std::size_t)std::max(1, cfg_.out_channels);
+    return std::max<std::size_t>(4, rows & ~(std::size_t)3);
 }
 
 template <class T>
-bool MvauEngine::pack_half(const std::int64_t* in, const std::vector<std::uint32_t>& reps, std::size_t c0,
-                           std::size_t stride, std::int64_t offset, std::vector<T>& x) const {
-    const std::size_t C_in = (std::size_t)cfg_.in_channels, H = C_in / 2;
-    if (x.size() < reps.size() * stride) x.resize(reps.size() * stride);
-    const std::int64_t lo = cfg_.input.min_raw(), hi = cfg_.input.max_raw();
-    std::int64_t mn = lo, mx = hi;
-    for (std::size_t j = 0; j < reps.size(); ++j) {
-        const std::int64_t* src = in + (std::size_t)reps[j] * C_in + c0;
-        T* t = x.data() + j * stride;
-        for (std::size_t c = 0; c < H; ++c) {
-            const std::int64_t v = src[c];
-            mn = v < mn ? v : mn;
-            mx = v > mx ? v : mx;
-            t[c] = (T)(v + offset);  // exact for every raw of Input, as in run_integer
-        }
-    }
-    return mn >= lo && mx <= hi;
-}
-
-template <class T, class Kernel>
-bool MvauEngine::run_halves_with(const std::array<Kernel, 2>& k, std::vector<T>& x, std::int64_t offset,
-                                 const Frame& in, const std::vector<std::uint32_t>& left_key,
-                                 const std::vector<std::uint32_t>& right_key, std::size_t rows, Frame& out,
-                                 MvauCounters& cnt) {
-    const std::size_t C_in = (std::size_t)cfg_.in_channels, C_out = (std::size_t)cfg_.out_channels;
-    const std::size_t H = C_in / 2;
-    const std::vector<std::uint32_t>* keys[2] = {&left_key, &right_key};
-    // The GEMM of each half's distinct rows, then every row's two sums added.
-    for (int h = 0; h < 2; ++h) {
-        if (!pack_half(in.data(), rep_row_[h], (std::size_t)h * H, k[h].x_stride(), offset, x)) return false;
-        auto& y = y_half_[h];
-        if (y.size() < rep_row_[h].size() * C_out) y.resize(rep_row_[h].size() * C_out);
-        k[h].run(x.data(), rep_row_[h].size(), y.data());
-    }
-    if (y_i32_.size() < rows * C_out) y_i32_.resize(rows * C_out);
-    for (std::size_t r = 0; r < rows; ++r) {
-        const std::int32_t* a = y_half_[0].data() + (std::size_t)dense_[0][(*keys[0])[r]] * C_out;
-        const std::int32_t* b = y_half_[1].data() + (std::size_t)dense_[1][(*keys[1])[r]] * C_out;
-        std::int32_t* y = y_i32_.data() + r * C_out;
-        for (std::size_t o = 0; o < C_out; ++o) y[o] = a[o] + b[o];
-    }
-    out.resize(rows * C_out);
-    finish_outputs(y_i32_.data(), rows, out.data(), cnt);
-    return true;
-}
-
-void MvauEngine::run_shared_halves(const Frame& in, const std::vector<std::uint32_t>& left_key, std::size_t left_keys,
-                                   const std::vector<std::uint32_t>& right_key, std::size_t right_keys, Frame& out,
-                                   MvauCounters* counters) {
-    const std::size_t C_in = (std::size_t)cfg_.in_channels, H = C_in / 2;
-    const std::size_t rows = C_in ? in.size() / C_in : 0;
-    last_shared_ = 0;
-    auto plain = [&] { run(in, out, counters); };
-    if (!halves_ || &in == &out || rows == 0 || in.size() != rows * C_in || left_key.size() != rows ||
-        right_key.size() != rows)
-        return plain();
-    // The first row of each key is its half's representative; every other row must hold the
-    // same half, value for value, or nothing is shared (the keys are a hint, not a promise).
-    const std::vector<std::uint32_t>* keys[2] = {&left_key, &right_key};
-    const std::size_t key_count[2] = {left_keys, right_keys};
-    constexpr std::uint32_t kNone = 0xffffffffu;
-    for (int h = 0; h < 2; ++h) {
-        dense_[h].assign(key_count[h], kNone);
-        rep_row_[h].clear();
-        for (std::size_t r = 0; r < rows; ++r) {
-            const std::uint32_t key = (*keys[h])[r];
-            if (key >= key_count[h]) return plain();
-            std::uint32_t& d = dense_[h][key];
-            if (d == kNone) {
-                d = (std::uint32_t)rep_row_[h].size();
-                rep_row_[h].push_back((std::uint32_t)r);
-                continue;
-            }
-            const std::int64_t* a = in.data() + r * C_in + (std::size_t)h * H;
-            const std::int64_t* b = in.data() + (std::size_t)rep_row_[h][d] * C_in + (std::size_t)h * H;
-            if (std::memcmp(a, b, H * sizeof(std::int64_t)) != 0) return plain();
-        }
-    }
-    MvauCounters local;
-    const bool done = path_ == Path::Int8Gemm
-                          ? run_halves_with(int8_half_, x_u8_, int8_.x_bias, in, left_key, right_key, rows, out, local)
-                          : run_halves_with(int16_half_, x_i16_, 0, in, left_key, right_key, rows, out, local);
-    if (!done) return plain();  // a raw outside Input: run() reports it as mvau_layer would
-    last_shared_ = rep_row_[0].size() + rep_row_[1].size();
-    if (counters) {
-        counters->mul += local.mul;
-        counters->acc += local.acc;
-        counters->bias += local.bias;
-        counters->output += local.output;
-    }
-}
-
-template <class T>
-void MvauEngine::finish_outputs(const T* y, std::size_t pixels, std::int64_t* out, MvauCounters& cnt) const {
+void MvauEngine::finish_outputs(const T* y, std::size_t row0, std::size_t pixels, std::int64_t* out,
+                                MvauCounters& cnt) {
     // The accumulator of (pixel p, channel o) is exact and inside Acc's range (constructor,
     // check 4), so inside I: 32-bit arithmetic (twice the SIMD lanes) when Acc and Out fit
     // it, else 64-bit (every format fits 64 bits: signed W <= 64, unsigned W <= 63).
@@ -477,8 +398,41 @@ void MvauEngine::finish_outputs(const T* y, std::size_t pixels, std::int64_t* ou
         auto acc_of = [y, C_out, shift, bias](std::size_t p, std::size_t o) {
             return (I)((U)(I)y[p * C_out + o] << shift) + (I)bias[o];
         };
-        return rectify_ ? fx::convert_rows<I, true>(pixels, C_out, acc_of, acc_frac, cfg_.output, out)
-                        : fx::convert_rows<I, false>(pixels, C_out, acc_of, acc_frac, cfg_.output, out);
+        if constexpr (std::is_same_v<T, std::int32_t>) {
+            if (into_) {  // the next engine's packed input (set_output_into: every raw fits)
+                const PackedInput L = into_->packed_input();
+                auto to = [&](auto* dst) {
+                    dst += row0 * L.stride;
+                    return rectify_ ? fx::convert_rows_into<I, true>(pixels, C_out, acc_of, acc_frac, cfg_.output,
+                                                                     dst, L.stride, L.offset)
+                                    : fx::convert_rows_into<I, false>(pixels, C_out, acc_of, acc_frac, cfg_.output,
+                                                                      dst, L.stride, L.offset);
+                };
+                return L.bytes == 1 ? to((std::uint8_t*)into_->packed_data()) : to((std::int16_t*)into_->packed_data());
+            }
+        }
+        if constexpr (std::is_same_v<T, std::int32_t>) {
+            if (window_) {  // the chunk's rows into scratch, then into their windows' maxima
+                auto& rows = window_rows_;
+                if (rows.size() < pixels * C_out) rows.resize(pixels * C_out);
+                const std::uint64_t n =
+                    rectify_ ? fx::convert_rows<I, true>(pixels, C_out, acc_of, acc_frac, cfg_.output, rows.data())
+                             : fx::convert_rows<I, false>(pixels, C_out, acc_of, acc_frac, cfg_.output, rows.data());
+                for (std::size_t r = 0; r < pixels; ++r) {
+                    const std::size_t R = row0 + r;
+                    const std::int64_t* v = rows.data() + r * C_out;
+                    std::int64_t* m = out + (R / window_) * C_out;
+                    if (R % window_ == 0)
+                        std::copy_n(v, C_out, m);
+                    else
+                        for (std::size_t c = 0; c < C_out; ++c) m[c] = v[c] > m[c] ? v[c] : m[c];
+                }
+                return n;
+            }
+        }
+        std::int64_t* o = out + row0 * C_out;
+        return rectify_ ? fx::convert_rows<I, true>(pixels, C_out, acc_of, acc_frac, cfg_.output, o)
+                        : fx::convert_rows<I, false>(pixels, C_out, acc_of, acc_frac, cfg_.output, o);
     };
     const bool narrow = fx::raws_fit_int32(cfg_.acc) && fx::raws_fit_int32(cfg_.output);
     cnt.output += narrow ? outputs(std::int32_t{}) : outputs(std::int64_t{});
@@ -497,17 +451,15 @@ void MvauEngine::run(const std::int64_t* in, std::size_t pixels, Frame& out, Mva
                                   cfg_.variant == MvauVariant::Fc, out.data(), local);
             break;
         case Path::Int8Gemm:
-        case Path::Int16Gemm:
-            if (pixels == 0) {
-                out.clear();
-                break;
-            }
-            out.resize(n_out);
+        case Path::Int16Gemm: {
+            std::int64_t* o = output_rows(out, pixels);
+            if (pixels == 0) break;
             if (path_ == Path::Int8Gemm)
-                run_integer(int8_, x_u8_, int8_.x_bias, in, pixels, out.data(), local);
+                run_integer(int8_, x_u8_, int8_.x_bias, in, pixels, o, local);
             else
-                run_integer(int16_, x_i16_, 0, in, pixels, out.data(), local);
+                run_integer(int16_, x_i16_, 0, in, pixels, o, local);
             break;
+        }
         case Path::FloatGemm:
         case Path::DoubleGemm:
             if (pixels == 0) {
@@ -540,5 +492,84 @@ void MvauEngine::run(const Frame& in, Frame& out, MvauCounters* counters) {
         run(in.data(), pixels, out, counters);
     }
 }
+
+std::int64_t* MvauEngine::output_rows(Frame& out, std::size_t pixels) {
+    if (into_) {  // out is not touched (a pooled buffer keeps its size)
+        into_->packed_rows(pixels);
+        return nullptr;
+    }
+    if (window_) {
+        if (pixels % window_ != 0)
+            throw std::logic_error("mvau window max: " + std::to_string(pixels) + " rows are not whole windows of " +
+                                   std::to_string(window_));
+        out.resize(pixels / window_ * (std::size_t)cfg_.out_channels);
+        return out.data();
+    }
+    out.resize(pixels * (std::size_t)cfg_.out_channels);
+    return out.data();
+}
+
+MvauEngine::PackedInput MvauEngine::packed_input() const {
+    if (path_ == Path::Int8Gemm) return {1, int8_.x_stride(), int8_.x_bias};
+    if (path_ == Path::Int16Gemm) return {2, int16_.x_stride(), 0};
+    return {};
+}
+
+void* MvauEngine::packed_data() {
+    return path_ == Path::Int8Gemm ? (void*)x_u8_.data() : (void*)x_i16_.data();
+}
+
+void* MvauEngine::packed_rows(std::size_t pixels) {
+    prepacked_pixels_ = pixels;
+    if (path_ == Path::Int8Gemm) {
+        if (x_u8_.size() < pixels * int8_.x_stride()) x_u8_.resize(pixels * int8_.x_stride());
+        return x_u8_.data();
+    }
+    if (x_i16_.size() < pixels * int16_.x_stride()) x_i16_.resize(pixels * int16_.x_stride());
+    return x_i16_.data();
+}
+
+bool MvauEngine::set_output_into(MvauEngine* next) {
+    if (!next) {
+        into_ = nullptr;
+        return true;
+    }
+    const bool integer = path_ == Path::Int8Gemm || path_ == Path::Int16Gemm;
+    if (!integer || window_ || next == this || next->packed_input().bytes == 0 ||
+        next->cfg_.in_channels != cfg_.out_channels || !holds_exactly(next->cfg_.input, cfg_.output))
+        return false;
+    into_ = next;
+    return true;
+}
+
+bool MvauEngine::set_output_window_max(std::size_t window) {
+    if (window > 0 && (into_ || (path_ != Path::Int8Gemm && path_ != Path::Int16Gemm))) return false;
+    window_ = window;
+    return true;
+}
+
+void MvauEngine::run_prepacked(std::size_t pixels, Frame& out, MvauCounters* counters) {
+    if (pixels != prepacked_pixels_ || packed_input().bytes == 0)
+        throw std::logic_error("mvau run_prepacked: " + std::to_string(pixels) + " pixels asked, " +
+                               std::to_string(prepacked_pixels_) + " packed by the producer");
+    MvauCounters local;
+    std::int64_t* o = output_rows(out, pixels);
+    if (pixels > 0) {
+        if (path_ == Path::Int8Gemm)
+            run_integer(int8_, x_u8_, int8_.x_bias, nullptr, pixels, o, local);
+        else
+            run_integer(int16_, x_i16_, 0, nullptr, pixels, o, local);
+    }
+    if (counters) {
+        counters->mul += local.mul;
+        counters->acc += local.acc;
+        counters->bias += local.bias;
+        counters->output += local.output;
+    }
+}
+
+// For the shared halves (mvau_engine_halves.cpp).
+template void MvauEngine::finish_outputs<std::int32_t>(const std::int32_t*, std::size_t, std::size_t,
+                                                       std::int64_t*, MvauCounters&);
 
 }  // namespace hls4pc::kernels

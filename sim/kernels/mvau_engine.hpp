@@ -80,6 +80,35 @@ public:
         return rectify_ == on;
     }
 
+    // The packed input an integer path multiplies (what run_prepacked reads): rows of `stride`
+    // elements of `bytes` bytes each, element = raw + offset (1 byte: the int8 kernel's
+    // unsigned bytes; 2: the int16 kernel's raws); a padding element may hold anything (its
+    // weights are 0). bytes 0: this engine has none (not an integer path).
+    struct PackedInput {
+        int bytes = 0;
+        std::size_t stride = 0;
+        std::int64_t offset = 0;
+    };
+    PackedInput packed_input() const;
+    // A narrow hand-off: this engine's outputs go straight into `next`'s packed input (a byte
+    // or an int16 a value, not an int64 Frame), and `next` runs them with run_prepacked; the
+    // `out` Frames of this engine's runs are not written. nullptr: back to Frames. Refused
+    // (false, nothing changes) unless this engine is on an integer path, `next` has a packed
+    // input, and every raw of this engine's output format is one of next's input format
+    // (holds_exactly(next input, this output): then next's input check cannot fail, and
+    // skipping it changes nothing). `next` must outlive this engine's runs.
+    bool set_output_into(MvauEngine* next);
+    // Outputs are the maximum of each `window` consecutive rows, channel by channel (a
+    // max-pool after the layer, functional/fused_mvau; it counts nothing): pixels/window rows.
+    // A run of a pixel count not a multiple of window is a std::logic_error (the caller
+    // proves it from the graph). 0: every row. Refused (false) off the integer paths or with
+    // set_output_into.
+    bool set_output_window_max(std::size_t window);
+    // Runs on the `pixels` rows the last producer run wrote into this engine's packed input
+    // (set_output_into): the same bits and counters as run() on those raws. A pixel count
+    // other than the producer's is a std::logic_error (a wiring bug, not bad input).
+    void run_prepacked(std::size_t pixels, Frame& out, MvauCounters* counters = nullptr);
+
     bool fast_path() const { return path_ != Path::Reference; }  // true when the exact GEMM path is used
     Path path() const { return path_; }
     std::string path_reason() const { return reason_; }  // why the fast path is or is not used
@@ -92,14 +121,21 @@ private:
     template <class T>
     void run_gemm(const std::int64_t* in, std::size_t pixels, std::int64_t* out, std::vector<T>& x,
                   std::vector<T>& y, const std::vector<T>& wt, MvauCounters& cnt);
-    // Q_Out of the exact sums y (pixels x C_out) into out, with the output counters.
+    // Q_Out of the exact sums y (pixels x C_out: rows row0.. of the output) into out's rows
+    // (out: the whole output; or into into_'s packed input), with the output counters.
     template <class T>
-    void finish_outputs(const T* y, std::size_t pixels, std::int64_t* out, MvauCounters& cnt) const;
-    // An integer kernel k (Int8Gemm, Int16Gemm): the inputs plus `offset` into x as T, the
-    // int32 sums into y_i32_, then Q_Out.
+    void finish_outputs(const T* y, std::size_t row0, std::size_t pixels, std::int64_t* out, MvauCounters& cnt);
+    std::size_t chunk_rows() const;  // rows an integer kernel sums before they are converted
+    // An integer kernel k (Int8Gemm, Int16Gemm): the inputs plus `offset` into x as T (unless
+    // in is nullptr: x holds them already), the int32 sums into y_i32_, then Q_Out.
     template <class T, class Kernel>
     void run_integer(const Kernel& k, std::vector<T>& x, std::int64_t offset, const std::int64_t* in,
                      std::size_t pixels, std::int64_t* out, MvauCounters& cnt);
+    // The packed input sized for `pixels` rows (a producer then writes them), and its data.
+    void* packed_rows(std::size_t pixels);
+    void* packed_data();
+    // out sized for `pixels` outputs and its data, or nullptr (out untouched) when into_ takes them.
+    std::int64_t* output_rows(Frame& out, std::size_t pixels);
     // The halves' packed inputs: rows `reps` (row indices of in), columns [c0, c0 + C_in/2).
     template <class T>
     bool pack_half(const std::int64_t* in, const std::vector<std::uint32_t>& reps, std::size_t c0,
@@ -141,6 +177,10 @@ private:
     // Shared halves (even C_in, integer paths): the weights' left and right column halves
     // packed for the same kernel, the halves' sums, and the distinct halves' rows.
     bool rectify_ = false;
+    MvauEngine* into_ = nullptr;        // set_output_into
+    std::size_t window_ = 0;            // set_output_window_max
+    std::vector<std::int64_t> window_rows_;  // a chunk's converted rows, before their maximum
+    std::size_t prepacked_pixels_ = 0;  // rows a producer wrote into the packed input
     bool halves_ = false;
     std::size_t last_shared_ = 0;
     std::array<detail::Int8Gemm, 2> int8_half_;

@@ -24,7 +24,7 @@ Pipeline load_pipeline(const PipelineOptions& o) {
     p.model = graph::load_model_spec(o.model.empty() ? p.hw.model : o.model);
     if (o.skip_connections) p.model.skip_connections = true;
     if (!o.weights.empty()) {
-        p.weights = io::load_weights_file(o.weights);
+        p.weights = io::load_weights_file(o.weights, io::WeightsReadOptions{o.float_weights});
         if (p.weights->model != p.model.name)
             spdlog::warn("{}: made for model '{}', running model '{}'", o.weights, p.weights->model, p.model.name);
     }
@@ -33,10 +33,10 @@ Pipeline load_pipeline(const PipelineOptions& o) {
 
 std::string bundled_path(const std::string& relative) { return std::string(HLS4PC_SOURCE_DIR) + "/" + relative; }
 
-bool use_bundled_weights(Pipeline& p) {
+bool use_bundled_weights(Pipeline& p, bool float_weights) {
     const std::string file = bundled_path("data/procedural40/pointmlp_lite_w8a8.h5");
     if (p.weights || p.model.name != "pointmlp-lite" || !std::filesystem::exists(file)) return false;
-    p.weights = io::load_weights_file(file);
+    p.weights = io::load_weights_file(file, io::WeightsReadOptions{float_weights});
     spdlog::info("weights: the bundled ones trained on data/procedural40 ({}); --weights for others", file);
     return true;
 }

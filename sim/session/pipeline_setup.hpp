@@ -29,6 +29,7 @@ struct PipelineOptions {
     std::string schedule;        // "" = the hw config's; ideal | as-written | report (every stage)
     std::string hls_tool;        // "" = the hw config's; vivado-hls-2019.2 | vitis-hls-2022.2
     bool library_strict = false;  // --library-strict: the hw config's `library: strict` (docs/library-compat.md)
+    bool float_weights = true;    // false: the weights' float originals are not read (io::WeightsReadOptions)
 };
 
 // The configs and the weights file (when given).
@@ -42,7 +43,8 @@ Pipeline load_pipeline(const PipelineOptions& o);
 std::string bundled_path(const std::string& relative);
 // The weights trained on the bundled data (data/procedural40/pointmlp_lite_w8a8.h5) when no
 // weights file was given and the model is PointMLP-Lite; true when it loaded them.
-bool use_bundled_weights(Pipeline& p);
+// float_weights false: without their float originals (io::WeightsReadOptions).
+bool use_bundled_weights(Pipeline& p, bool float_weights = true);
 // Under `library: strict` an InputError names every stage the library cannot build as written.
 graph::Graph build_graph(const Pipeline& p, const PipelineOptions& o, const io::WeightsFile* override_weights = nullptr);
 graph::Graph build_pipeline(const PipelineOptions& o);

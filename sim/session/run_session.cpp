@@ -200,9 +200,15 @@ RunResult run_session(RunOptions o) {
     if (o.frames < 1) throw_bad_value("--frames", std::to_string(o.frames), "at least 1");
     if (o.selection != "first" && o.selection != "random")
         throw_bad_value("--selection", o.selection, "first or random");
-    Pipeline p = load_pipeline(o.pipeline);
     apply_defaults(o);
-    if (o.data == bundled_path("data/procedural40")) use_bundled_weights(p);
+    // The float originals only for what uses them: the float reference (beside the fixed-point
+    // run or alone) and re-quantization (--precision, --sweep-precision). Reading them is
+    // about a third of a functional run's start.
+    const bool with_float = o.functional ? o.with_float && !o.no_float : !o.no_float;
+    o.pipeline.float_weights =
+        o.pipeline.float_weights && (o.float_only || with_float || !o.precision.empty() || !o.precision_sweep.empty());
+    Pipeline p = load_pipeline(o.pipeline);
+    if (o.data == bundled_path("data/procedural40")) use_bundled_weights(p, o.pipeline.float_weights);
     const accuracy::LabelledClouds d = load_data(o, p);
     RunResult result;
     if (o.float_only) {
@@ -231,12 +237,14 @@ RunResult run_session(RunOptions o) {
     const bool accuracy_run = !o.data.empty();
     if (accuracy_run) {
         std::optional<io::WeightsFile> made;
-        const io::WeightsFile& floats = requantized ? *requantized : reference_weights(p, &g, made);
+        static const io::WeightsFile none;  // evaluate reads the float weights only with_float
+        const io::WeightsFile& floats =
+            requantized ? *requantized : with_float ? reference_weights(p, &g, made) : none;
         accuracy::EvaluationOptions eo;
         eo.threads = o.threads;
         // --functional is the fast bit-exact path: the float reference (as costly as the
         // fixed-point run) only on request there.
-        eo.with_float = o.functional ? o.with_float && !o.no_float : !o.no_float;
+        eo.with_float = with_float;
         eo.compare_frames = o.compare_frames;
         eo.lfsr = p.hw.lfsr;
         result.evaluation = std::make_unique<const accuracy::Evaluation>(accuracy::evaluate(g, p.model, floats, d, eo));

@@ -76,6 +76,38 @@ TEST_CASE("weights file: a round trip keeps raws, formats and floats", "[io][wei
     CHECK_FALSE(std::filesystem::exists(dir.file("w.h5.tmp." + std::to_string(::getpid()))));
 }
 
+TEST_CASE("weights file: without floats, the raws alone; float arrays still checked for shape", "[io][weights]") {
+    ScratchDir dir("weights-nofloats");
+    const auto w = small_file();
+    io::write_weights_file(dir.file("w.h5"), w);
+    io::WeightsReadOptions raws_only;
+    raws_only.floats = false;
+    const auto r = io::load_weights_file(dir.file("w.h5"), raws_only);
+    const auto& l = r.layers.at("embed");
+    CHECK(l.weight == w.layers.at("embed").weight);
+    CHECK(l.bias == w.layers.at("embed").bias);
+    CHECK(l.weight_float.empty());
+    CHECK(l.bias_float.empty());
+    // A float array of the wrong shape is an error either way (only its values are not read).
+    const std::string bad = dir.file("shape.h5");
+    std::filesystem::copy_file(dir.file("w.h5"), bad);
+    {
+        H5::H5File f(bad, H5F_ACC_RDWR);
+        f.unlink("/layers/embed/bias_float");
+        const float v[3] = {1.f, 2.f, 3.f};
+        const hsize_t d[1] = {3};
+        f.createDataSet("/layers/embed/bias_float", H5::PredType::NATIVE_FLOAT, H5::DataSpace(1, d))
+            .write(v, H5::PredType::NATIVE_FLOAT);
+    }
+    std::string error = "(no error)";
+    try {
+        io::load_weights_file(bad, raws_only);
+    } catch (const InputError& e) {
+        error = e.what();
+    }
+    CHECK_THAT(error, Contains("/layers/embed/bias_float") && Contains("shape"));
+}
+
 TEST_CASE("weights file: broken files are errors naming file and dataset", "[io][weights]") {
     ScratchDir dir("weights-bad");
     const std::string good = dir.file("good.h5");

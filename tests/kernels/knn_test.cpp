@@ -55,6 +55,43 @@ TEST_CASE("knn: random configurations match the golden model (selection and inse
     CHECK(wrapped > 20);
 }
 
+TEST_CASE("knn: clouds of hundreds of points match the golden model (the fast selection's blocks)", "[knn]") {
+    // The fast selection keeps the minima of blocks of 16 positions: clouds over many blocks,
+    // with duplicate points (ties inside and across blocks), K reaching past block ends,
+    // the float swap on and off, and INF cutting some selections short.
+    std::mt19937_64 rng(0x6b6e6e32);
+    int fast = 0, hazards = 0;
+    for (int t = 0; t < 80; ++t) {
+        KnnConfig c;
+        const int wl = uniform(rng, 4, 16), iwl = uniform(rng, 1, wl);
+        c.N = uniform(rng, 17, 700);
+        c.K = uniform(rng, 1, std::min(c.N, 48));
+        c.sort = t % 4 == 3 ? KnnSort::Insertion : KnnSort::Selection;
+        c.distance = random_distance(rng, wl - iwl);
+        c.distance.centroid_in_point_format = false;
+        c.float_swap = c.sort == KnnSort::Selection && rng() % 2;
+        const fx::Format pt = point_format(wl, iwl);
+        const auto pts = random_points(rng, c.N, wl);
+        const Frame frame(pts.begin(), pts.end());
+        std::vector<std::int64_t> centers;
+        for (int k = uniform(rng, 1, 6); k > 0; --k) centers.push_back(uniform(rng, 0, c.N - 1));
+        KnnCounters counts;
+        const auto got = knn_neighbours(c, pt, frame, centers, &counts);
+        golden::Counts gc;
+        const auto want = golden::knn(spec_of(c.distance), wl, iwl, pts, c.N, c.K, c.sort == KnnSort::Selection,
+                                      c.float_swap, centers, gc);
+        INFO("t " << t << " " << to_string(c.sort) << " point ap_fixed<" << wl << "," << iwl << "> N " << c.N
+                  << " K " << c.K << " distance " << c.distance.str() << " float_swap " << c.float_swap);
+        REQUIRE(got == want);
+        REQUIRE(counts.float_swap == gc.float_swap);
+        REQUIRE(counts.inf_hazard == gc.hazard);
+        fast += KnnEngine(c, pt, frame).fast_path();
+        hazards += counts.inf_hazard > 0;
+    }
+    INFO("fast-path configs " << fast << ", hazard configs " << hazards);
+    CHECK(fast > 20);
+}
+
 TEST_CASE("knn: the float swap of grouper_fps rounds a large distance and reorders a tie", "[knn]") {
     // acc = ap_fixed<32,22> (10 fractional bits). Points 0 and 1 at d2 = 2^14 + 5*2^-10 from
     // the center (point 2, the origin): 128^2 + (64*2^-10)^2 + (32*2^-10)^2. A float has
