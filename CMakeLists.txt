@@ -61,6 +61,7 @@ target_link_libraries(hls4pc PRIVATE PkgConfig::TINYXML2)  # only sim/io/hls_rep
 
 file(GLOB_RECURSE HLS4PC_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/app/*.cpp)
 add_executable(hls4pc-sim ${HLS4PC_APP_SOURCES})
+target_compile_definitions(hls4pc-sim PRIVATE HLS4PC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hls4pc-sim PRIVATE hls4pc)
 # docs/stages/<kind>.md's generated sections, from the descriptors (a test fails when they drift).
 add_custom_target(docs-stages COMMAND hls4pc-sim info --write-docs ${CMAKE_SOURCE_DIR}/docs/stages

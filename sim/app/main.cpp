@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
 
     CLI::App app{"hls4pc-sim: a bit-accurate, cycle-approximate simulator of the HLS4PC accelerator"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", std::string("hls4pc-sim ") + HLS4PC_VERSION);
+    // Global options after the subcommand too (`estimate --log-level warn`).
+    app.fallthrough();
     std::string log_level = "info";
     app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off")
         ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));

@@ -20,7 +20,10 @@ void add_schedule_options(CLI::App* cmd, session::PipelineOptions& o) {
 void add_pipeline_options(CLI::App* cmd, session::PipelineOptions& o) {
     cmd->add_option("--model", o.model, "model topology (YAML/JSON; default: the hw config's model)");
     cmd->add_option("--hw", o.hw, "hardware config (default: hw_config/zc706_pointmlp_lite.yaml)");
-    cmd->add_option("--weights", o.weights, "trained weights (HDF5, docs/weights-format.md); default: seeded random");
+    cmd->add_option("--weights", o.weights,
+                    "trained weights (HDF5, docs/weights-format.md); default: for PointMLP-Lite on the bundled "
+                    "data/procedural40 the weights trained on it, otherwise seeded random (--weight-seed), which "
+                    "classify real data at chance");
     cmd->add_option("--weight-seed", o.weight_seed, "seed of the random weights used when no weights file is given");
     cmd->add_option("--resource-model", o.resource_model, "resource coefficients (default hw_config/resource_model.yaml)");
     cmd->add_option("--devices", o.devices, "device table (default hw_config/devices.yaml)");

@@ -44,6 +44,26 @@ void check_write_depths(const RunCliOptions& o) {
     check_output_file(path, "--write-depths");
 }
 
+// An output option the run would silently not write is an error, before anything runs.
+void check_outputs_are_written(const RunCliOptions& o) {
+    const auto& r = o.run;
+    auto refuse = [](const std::string& option, const std::string& value, const std::string& why) {
+        throw InputError(option + " " + value + ": " + why);
+    };
+    for (const auto* opt : {&o.sweep_csv, &o.sweep_svg})
+        if (!opt->empty() && r.precision_sweep.empty())
+            refuse(opt == &o.sweep_csv ? "--sweep-csv" : "--sweep-svg", *opt,
+                   "writes the precision sweep, and no --sweep-precision was given");
+    if (!o.vcd.empty() && (r.functional || r.float_only))
+        refuse("--vcd", o.vcd,
+               std::string("traces the SystemC run, and a ") + (r.functional ? "--functional" : "--float") +
+                   " run has none; drop " + (r.functional ? "--functional" : "--float"));
+    if (!o.dump_dir.empty() && r.float_only)
+        refuse("--dump-dir", o.dump_dir, "dumps the fixed-point streams, and a --float run has none; drop --float");
+    if (!o.confusion.empty() && r.synthetic)
+        refuse("--confusion", o.confusion, "needs labelled clouds, and --synthetic clouds have no labels; give --data");
+}
+
 int write_float_reference(const RunCliOptions& o, const session::FloatReferenceRun& f) {
     nlohmann::json j = {{"schema", "hls4pc-sim/run/1"}, {"mode", "float"}, {"model", f.model},
                         {"weights", f.weights}, {"data", f.data_source}};
@@ -74,7 +94,8 @@ int run_pipeline(RunCliOptions o) {
     o.run.vcd = !o.vcd.empty();
     o.run.size_depths = !o.write_depths.empty();
     // Checked before the run, written at the end: a run never dies after minutes on a bad
-    // directory. (A float-only run writes no dumps.)
+    // directory.
+    check_outputs_are_written(o);
     check_write_depths(o);
     std::optional<StagedDirectory> dump;
     if (o.run.capture_streams && !o.run.float_only) dump.emplace(o.dump_dir, check::kDumpManifest, "--dump-dir");
@@ -102,7 +123,9 @@ int run_pipeline(RunCliOptions o) {
             for (const auto& row : sweep)
                 j["precision_sweep"].push_back({{"precision", row.precision}, {"weight_bits", row.weight_bits},
                                                 {"act_bits", row.act_bits}, {"model_kib", row.model_kib},
-                                                {"oa", row.oa}, {"ma", row.ma}, {"agreement_fixed_float", row.agreement}});
+                                                {"oa", row.oa}, {"ma", row.ma},
+                                                {"agreement_fixed_float", row.agreement ? nlohmann::json(*row.agreement)
+                                                                                        : nlohmann::json(nullptr)}});
         }
         write_text_file(o.report, j.dump(2) + "\n");
     }

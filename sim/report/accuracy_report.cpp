@@ -85,9 +85,12 @@ void print_accuracy(std::ostream& o, const accuracy::Evaluation& e) {
 std::string sweep_csv(const std::vector<SweepRow>& rows) {
     std::ostringstream o;
     o << "precision,weight_bits,act_bits,model_kib,oa,ma,agreement_fixed_float\n";
-    for (const auto& r : rows)
+    for (const auto& r : rows) {
         o << r.precision << "," << r.weight_bits << "," << r.act_bits << "," << r.model_kib << "," << r.oa << ","
-          << r.ma << "," << r.agreement << "\n";
+          << r.ma << ",";
+        if (r.agreement) o << *r.agreement;  // empty: no float reference ran
+        o << "\n";
+    }
     return o.str();
 }
 
@@ -113,7 +116,7 @@ void print_sweep(std::ostream& o, const std::vector<SweepRow>& rows) {
     for (const auto& r : rows)
         o << "  " << std::left << std::setw(8) << r.precision << std::right << std::fixed << std::setprecision(1)
           << std::setw(12) << r.model_kib << std::setw(10) << pct(r.oa) << std::setw(10) << pct(r.ma) << std::setw(12)
-          << pct(r.agreement) << "\n";
+          << (r.agreement ? pct(*r.agreement) : std::string("n/a")) << "\n";
     o << std::defaultfloat << "\n";
 }
 

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <ostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,10 @@ struct SweepRow {
     std::string precision;  // "W/A"
     int weight_bits = 0, act_bits = 0;
     double model_kib = 0;   // weights and biases
-    double oa = 0, ma = 0, agreement = 0;
+    double oa = 0, ma = 0;
+    // Top-1 agreement with the base run's float reference; none when no float reference ran
+    // (a --functional base): n/a in the table, an empty CSV field, null in JSON.
+    std::optional<double> agreement;
 };
 std::string sweep_csv(const std::vector<SweepRow>& rows);
 // OA against model size, one labelled point per precision; `float_oa` as a reference line

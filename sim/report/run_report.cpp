@@ -33,12 +33,16 @@ json counters_json(const std::map<std::string, std::uint64_t>& m) {
 struct Throughput {
     double cycles_per_frame = 0, latency = 0;
     std::string bottleneck;
+    // One simulated frame has a latency but no interval between frames: cycles/frame (and all
+    // that follows from it) is then the estimate's.
+    bool from_estimate = false;
 };
 
 Throughput throughput_of(const RunSummary& s) {
     Throughput t;
     if (s.sim) {
-        t.cycles_per_frame = s.sim->cycles_per_frame();
+        t.from_estimate = s.sim->frames.size() < 2;
+        t.cycles_per_frame = t.from_estimate ? (double)s.estimate.cycles_per_frame : s.sim->cycles_per_frame();
         t.latency = s.sim->frames.empty() ? 0 : (double)(s.sim->frames[0].last_out - s.sim->frames[0].first_in);
         std::uint64_t best = 0;
         for (const auto& st : s.sim->stages)
@@ -138,7 +142,7 @@ json run_report_json(const RunSummary& s) {
     j["data"] = s.data_source;
     j["clock_mhz"] = g.clock_mhz;
     j["wall_seconds"] = s.wall_seconds;
-    j["throughput"] = {{"source", s.sim ? "systemc" : "estimate"},
+    j["throughput"] = {{"source", s.sim && !t.from_estimate ? "systemc" : "estimate"},
                        {"cycles_per_frame", t.cycles_per_frame},
                        {"samples_per_second", sps},
                        {"latency_cycles", t.latency},
@@ -150,6 +154,9 @@ json run_report_json(const RunSummary& s) {
                        {"schedule", schedule_summary(s.estimate, g)},
                        {"cycles_per_frame_ideal", s.estimate.cycles_per_frame_ideal},
                        {"samples_per_second_ideal", s.estimate.samples_per_second_ideal()}};
+    if (s.sim && t.from_estimate)
+        j["throughput"]["note"] = "one frame simulated: it gives the latency, not a steady state; cycles_per_frame "
+                                  "is the estimate's (simulate --frames 2 or more to measure it)";
     j["frames"] = json::array();
     std::size_t correct = 0;
     for (std::size_t f = 0; f < frame_count(s); ++f) {
@@ -253,13 +260,18 @@ void print_run_report(std::ostream& o, const RunSummary& s) {
     o << "  weights: " << g.weights_source << "\n  data:    " << s.data_source << "\n\n";
     if (s.evaluation) print_accuracy(o, *s.evaluation);
     if (s.sim) {
-        o << "throughput (SystemC, " << s.sim->frames.size() << " frames back to back)\n";
+        o << "throughput (SystemC, " << s.sim->frames.size()
+          << (s.sim->frames.size() == 1 ? " frame)\n" : " frames back to back)\n");
     } else {
         o << "throughput (estimate: --functional runs no timing)\n";
     }
     o << "  schedule      " << schedule_summary(s.estimate, g) << "\n";
-    o << "  cycles/frame  " << fmt("%.0f", t.cycles_per_frame) << "   (estimate " << s.estimate.cycles_per_frame
-      << "; bottleneck " << t.bottleneck << "; ideal " << s.estimate.cycles_per_frame_ideal << ")\n";
+    if (t.from_estimate)
+        o << "  cycles/frame  " << fmt("%.0f", t.cycles_per_frame) << "   (estimate: 1 frame gives only the latency; "
+          << "--frames >= 2 measures it; ideal " << s.estimate.cycles_per_frame_ideal << ")\n";
+    else
+        o << "  cycles/frame  " << fmt("%.0f", t.cycles_per_frame) << "   (estimate " << s.estimate.cycles_per_frame
+          << "; bottleneck " << t.bottleneck << "; ideal " << s.estimate.cycles_per_frame_ideal << ")\n";
     o << "  samples/s     " << fmt("%.1f", sps) << "   (ideal " << fmt("%.1f", s.estimate.samples_per_second_ideal())
       << ")\n";
     o << "  latency       " << fmt("%.0f", t.latency) << " cycles, first input word to last output word\n";

@@ -123,10 +123,12 @@ std::vector<report::SweepRow> run_sweep(const RunOptions& o, const Pipeline& p, 
         r.model_kib = accuracy::model_bits(wq) / 8 / 1024;
         r.oa = e.fixed_metrics.oa();
         r.ma = e.fixed_metrics.ma();
-        std::size_t agree = 0;
-        for (std::size_t i = 0; i < e.fixed_predicted.size() && i < base.float_predicted.size(); ++i)
-            agree += e.fixed_predicted[i] == base.float_predicted[i];
-        r.agreement = e.fixed_predicted.empty() ? 0 : (double)agree / (double)e.fixed_predicted.size();
+        if (!base.float_predicted.empty() && !e.fixed_predicted.empty()) {
+            std::size_t agree = 0;
+            for (std::size_t i = 0; i < e.fixed_predicted.size() && i < base.float_predicted.size(); ++i)
+                agree += e.fixed_predicted[i] == base.float_predicted[i];
+            r.agreement = (double)agree / (double)e.fixed_predicted.size();
+        }
         spdlog::info("precision {}: OA {:.2f}%", r.precision, 100 * r.oa);
         rows.push_back(r);
     }
@@ -209,6 +211,10 @@ RunResult run_session(RunOptions o) {
         o.pipeline.float_weights && (o.float_only || with_float || !o.precision.empty() || !o.precision_sweep.empty());
     Pipeline p = load_pipeline(o.pipeline);
     if (o.data == bundled_path("data/procedural40")) use_bundled_weights(p, o.pipeline.float_weights);
+    if (!p.weights && !o.data.empty())
+        spdlog::warn("no --weights: the network has seeded random weights (seed {}), so its accuracy on {} is "
+                     "chance level and says nothing about the hardware; give --weights W.h5 (docs/weights-format.md)",
+                     o.pipeline.weight_seed, o.data);
     const accuracy::LabelledClouds d = load_data(o, p);
     RunResult result;
     if (o.float_only) {
@@ -273,7 +279,9 @@ RunResult run_session(RunOptions o) {
             throw InputError("--sweep-precision needs --weights with float weights (weight_float)");
         result.precision_sweep = run_sweep(o, p, d, *p.weights, *result.evaluation);
     }
-    const double sps = s.sim ? g.clock_mhz * 1e6 / s.sim->cycles_per_frame() : s.estimate.samples_per_second();
+    // One simulated frame measures a latency, not a steady state: the estimate's rate then.
+    const bool steady = s.sim && s.sim->frames.size() >= 2;
+    const double sps = steady ? g.clock_mhz * 1e6 / s.sim->cycles_per_frame() : s.estimate.samples_per_second();
     result.resources = resource_report(o.pipeline, g, fifo_depths, sps);
     s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return result;

@@ -15,6 +15,7 @@
 
 using namespace hls4pc;
 using Catch::Matchers::Contains;
+using Catch::Matchers::EndsWith;
 using testsupport::run_cli;
 using testsupport::ScratchDir;
 
@@ -120,7 +121,16 @@ TEST_CASE("precision sweep writes CSV and SVG, --float runs the reference alone"
     const std::string c = testsupport::slurp(csv);
     CHECK_THAT(c, Contains("precision,weight_bits,act_bits,model_kib,oa,ma,agreement_fixed_float\n4/4,4,4,"));
     CHECK_THAT(c, Contains("\n16/16,16,16,"));
+    // A --functional base runs no float reference: no agreement to give (an empty CSV field,
+    // n/a in the table), not 0%.
+    CHECK_THAT(c, Contains(",\n16/16,") && EndsWith(",\n"));
+    CHECK_THAT(r.out, Contains("precision sweep") && Contains("n/a"));
     CHECK_THAT(testsupport::slurp(svg), Contains("<svg") && Contains("4/4") && Contains("16/16"));
+    // Without --weights on real data: a loud warning that the accuracy is chance level.
+    r = run_cli("run --model " + t.model + " --hw " + t.hw + " --data " + t.data + "/test_files.txt --functional");
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.err, Contains("no --weights") && Contains("seeded random") && Contains("chance level"));
+    CHECK_THAT(run_cli("run " + common(t) + " --functional").err, !Contains("chance level"));
     r = run_cli("run " + common(t) + " --precision 6/6 --functional");
     CHECK(r.exit_code == 0);
     CHECK_THAT(r.out, Contains("requantized to 6/6"));

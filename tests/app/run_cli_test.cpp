@@ -3,6 +3,8 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "fixed/format.hpp"
 #include "fixed/hex_dump.hpp"
@@ -129,6 +131,63 @@ TEST_CASE("run and estimate: bad input exits 2 naming the file, and writes nothi
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Contains("limit of 1000 cycles") && Contains("Waiting"));
     CHECK_FALSE(std::filesystem::exists(dir.file("r2.json")));
+}
+
+TEST_CASE("cli: --version, and global options after the subcommand", "[app][cli]") {
+    auto r = run_cli("--version");
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.out, Contains("hls4pc-sim ") && Contains("."));
+    r = run_cli("run --synthetic --frames 1 --no-fifo-search");
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.err, Contains("[info]"));
+    r = run_cli("run --synthetic --frames 1 --no-fifo-search --log-level warn");
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.err, !Contains("[info]"));
+    r = run_cli("estimate --log-level nonsense");
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("--log-level") && Contains("nonsense"));
+}
+
+TEST_CASE("run: one simulated frame reports the estimate's cycles/frame, not its latency", "[app][run]") {
+    ScratchDir dir("run-cli-one-frame");
+    const std::string one = dir.file("one.json"), two = dir.file("two.json");
+    auto r = run_cli("run --synthetic --frames 1 --no-fifo-search --report " + one);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.out, Contains("1 frame gives only the latency") && Contains("--frames >= 2"));
+    const auto j = nlohmann::json::parse(testsupport::slurp(one));
+    CHECK(j["throughput"]["source"] == "estimate");
+    CHECK(j["throughput"]["cycles_per_frame"] == j["throughput"]["estimate_cycles_per_frame"]);
+    CHECK(j["throughput"]["latency_cycles"].get<double>() > j["throughput"]["cycles_per_frame"].get<double>());
+    CHECK_THAT(j["throughput"]["note"].get<std::string>(), Contains("latency"));
+    r = run_cli("run --synthetic --frames 2 --no-fifo-search --report " + two);
+    REQUIRE(r.exit_code == 0);
+    const auto k = nlohmann::json::parse(testsupport::slurp(two));
+    CHECK(k["throughput"]["source"] == "systemc");
+    CHECK_FALSE(k["throughput"].contains("note"));
+}
+
+TEST_CASE("run: an output the run would not write is exit 2 before anything runs", "[app][run]") {
+    ScratchDir dir("run-cli-unwritten");
+    struct Case {
+        std::string args, file, option, says;
+    };
+    const std::vector<Case> cases = {
+        {"run --synthetic --frames 1 --sweep-csv ", "s.csv", "--sweep-csv", "--sweep-precision"},
+        {"run --synthetic --frames 1 --sweep-svg ", "s.svg", "--sweep-svg", "--sweep-precision"},
+        {"run --synthetic --frames 1 --functional --vcd ", "t.vcd", "--vcd", "--functional"},
+        {"run --float --vcd ", "t2.vcd", "--vcd", "--float"},
+        {"run --float --dump-dir ", "dumps", "--dump-dir", "--float"},
+        {"run --synthetic --frames 1 --confusion ", "c.csv", "--confusion", "no labels"},
+    };
+    for (const auto& c : cases) {
+        const std::string path = dir.file(c.file);
+        const auto r = run_cli(c.args + path + " --report " + dir.file("r.json"));
+        INFO(c.args << ": " << r.err);
+        CHECK(r.exit_code == 2);
+        CHECK_THAT(r.err, Contains(c.option) && Contains(path) && Contains(c.says));
+        CHECK_FALSE(std::filesystem::exists(path));
+        CHECK_FALSE(std::filesystem::exists(dir.file("r.json")));
+    }
 }
 
 TEST_CASE("run on the bundled defaults: the procedural data set and its trained weights", "[app][run]") {
