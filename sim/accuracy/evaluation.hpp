@@ -21,6 +21,7 @@ struct LabelledClouds {
     std::vector<std::vector<float>> clouds;  // model.points x 3 each
     std::vector<int> labels;                 // empty when unknown
     std::vector<std::string> class_names;
+    std::size_t total_clouds = 0;  // the data set's clouds when --pick chose among them (0: it did not)
 };
 
 struct LayerError {

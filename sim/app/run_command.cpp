@@ -158,7 +158,12 @@ void add_run_command(CLI::App& parent, CommandRun& run) {
     cmd->add_flag("--synthetic", o->run.synthetic, "synthetic clouds instead of a data set (no labels)");
     cmd->add_option("--frames", o->run.frames, "clouds simulated in SystemC, back to back (the first of the data)")
         ->check(CLI::Range(1, 1 << 20));
-    cmd->add_option("--limit", o->run.limit, "use only the first N clouds of the data set");
+    cmd->add_option("--limit", o->run.limit, "use only N clouds of the data set (which: --pick)");
+    cmd->add_option("--pick", o->run.pick,
+                    "which clouds --limit takes: first (the first N; the real test files are sorted by class), "
+                    "stride (evenly spread), random (seeded by --pick-seed) or balanced (the classes in turn)")
+        ->capture_default_str();
+    cmd->add_option("--pick-seed", o->run.pick_seed, "seed of --pick random")->capture_default_str();
     cmd->add_option("--selection", o->run.selection, "points of a cloud: first (the first N) or random (a seeded subsample)");
     cmd->add_option("--subsample-seed", o->run.subsample_seed, "seed of --selection random");
     cmd->add_option("--data-seed", o->run.data_seed, "seed of the synthetic clouds");

@@ -9,6 +9,7 @@
 
 #include "accuracy/precision.hpp"
 #include "functional/functional_run.hpp"
+#include "io/cloud_pick.hpp"
 #include "io/dataset.hpp"
 #include "io/synthetic_clouds.hpp"
 #include "reference/float_model.hpp"
@@ -38,15 +39,28 @@ accuracy::LabelledClouds load_data(const RunOptions& o, const Pipeline& p) {
         d.clouds = io::synthetic_float_clouds(o.frames, p.model.points, o.data_seed);
         return d;
     }
+    const io::CloudPick pick = io::parse_cloud_pick(o.pick);
     io::DatasetOptions dopt;
     dopt.points = p.model.points;
     dopt.selection = o.selection;
     dopt.seed = o.subsample_seed;
-    dopt.limit = o.limit;
+    dopt.limit = pick == io::CloudPick::First ? o.limit : 0;  // the others choose among all
     dopt.classes = p.model.classes;
     io::Dataset ds = io::load_dataset(o.data, dopt);
     d.clouds = std::move(ds.clouds);
     d.labels = std::move(ds.labels);
+    if (pick != io::CloudPick::First) {
+        const auto keep = io::pick_clouds(d.labels, o.limit, pick, o.pick_seed);
+        d.total_clouds = d.clouds.size();
+        std::vector<std::vector<float>> clouds;
+        std::vector<int> labels;
+        for (std::size_t i : keep) {
+            clouds.push_back(std::move(d.clouds[i]));
+            labels.push_back(d.labels[i]);
+        }
+        d.clouds = std::move(clouds);
+        d.labels = std::move(labels);
+    }
     d.class_names = std::move(ds.class_names);
     d.class_names.resize((std::size_t)p.model.classes);
     return d;
@@ -56,7 +70,11 @@ std::string data_description(const RunOptions& o, const accuracy::LabelledClouds
     if (o.data.empty())
         return "synthetic: " + std::to_string(d.clouds.size()) + " clouds uniform in the unit ball (seed " +
                std::to_string(o.data_seed) + ")";
-    return std::to_string(d.clouds.size()) + " clouds from " + o.data + " (" + o.selection + " points)";
+    std::string picked;
+    if (d.total_clouds)
+        picked = ", --pick " + o.pick + " of " + std::to_string(d.total_clouds) +
+                 (o.pick == "random" ? " (seed " + std::to_string(o.pick_seed) + ")" : "");
+    return std::to_string(d.clouds.size()) + " clouds from " + o.data + " (" + o.selection + " points" + picked + ")";
 }
 
 bool has_float_weights(const io::WeightsFile& w) {
@@ -202,6 +220,9 @@ RunResult run_session(RunOptions o) {
     if (o.frames < 1) throw_bad_value("--frames", std::to_string(o.frames), "at least 1");
     if (o.selection != "first" && o.selection != "random")
         throw_bad_value("--selection", o.selection, "first or random");
+    io::parse_cloud_pick(o.pick);  // a bad value before anything is loaded
+    if (o.pick != "first" && o.limit == 0)
+        throw InputError("--pick " + o.pick + ": chooses the clouds of --limit N, and no --limit was given (all clouds are used)");
     apply_defaults(o);
     // The float originals only for what uses them: the float reference (beside the fixed-point
     // run or alone) and re-quantization (--precision, --sweep-precision). Reading them is

@@ -34,7 +34,9 @@ struct RunOptions {
     std::string data;          // HDF5 data (docs/data.md); "" = the bundled data/procedural40
     bool synthetic = false;    // synthetic clouds instead of a data set (no labels)
     std::uint64_t data_seed = 7;     // of the synthetic clouds
-    std::size_t limit = 0;           // only the first N clouds of the data set (0: all)
+    std::size_t limit = 0;           // only N clouds of the data set (0: all), chosen by `pick`
+    std::string pick = "first";      // first | stride | random | balanced (io/cloud_pick.hpp)
+    std::uint64_t pick_seed = 0;     // of pick "random"
     std::string selection = "first";  // points of a cloud: "first" or "random" (a seeded subsample)
     std::uint64_t subsample_seed = 0;
     bool functional = false;  // bit-exact outputs only, no SystemC timing
