@@ -12,6 +12,8 @@
 #include <set>
 #include <sstream>
 
+#include <spdlog/spdlog.h>
+
 #include "io/hdf5_errors.hpp"
 #include "util/error.hpp"
 #include "util/splitmix.hpp"
@@ -258,15 +260,29 @@ std::string read_open_file(const H5::H5File& f, const std::string& file, const D
     {
         layout = f.nameExists("mask") ? "scanobjectnn" : "modelnet40";
 
-        // data: float [B, P, 3]
+        // data: float [B, P, 3] (x y z per point); also [B, P, C] with more channels after
+        // x y z (3 < C <= 9: normals, colours), and channel-first [B, C, P] (3 <= C <= 9,
+        // P > 9): told apart by which dimension is the channels', and said once a file.
         H5::DataSet data = open_dataset(f, ctx, "data");
         const std::vector<hsize_t> dd = dims_of(data);
-        if (dd.size() != 3 || dd[2] != 3)
-            ctx.fail("data", "has shape " + dims_text(dd) + ", expected [clouds, points, 3] (x y z per point)");
+        constexpr hsize_t kMaxChannels = 9;
+        bool channel_first = false;
+        if (dd.size() == 3 && !(dd[2] >= 3 && dd[2] <= kMaxChannels) && dd[1] >= 3 && dd[1] <= kMaxChannels &&
+            dd[2] > kMaxChannels)
+            channel_first = true;
+        if (dd.size() != 3 || (!channel_first && !(dd[2] >= 3 && dd[2] <= kMaxChannels)))
+            ctx.fail("data", "has shape " + dims_text(dd) +
+                                 ", expected [clouds, points, 3] (x y z per point; up to 9 channels, x y z first, "
+                                 "or channel-first [clouds, 3..9, points])");
+        const hsize_t C = channel_first ? dd[1] : dd[2];
+        if (channel_first || C != 3)
+            spdlog::info("{}: 'data' is [{}, {}, {}]: {}x y z are channels 0-2{}", file, dd[0], dd[1], dd[2],
+                         channel_first ? "channel-first [clouds, channels, points]; " : "",
+                         C > 3 ? ", the other " + std::to_string(C - 3) + " (normals?) are not read" : "");
         const H5::DataType dt = data.getDataType();
         if (dt.getClass() != H5T_FLOAT)
             ctx.fail("data", "has " + type_text(dt) + " elements, expected float32 (or float64) coordinates");
-        const hsize_t B = dd[0], P = dd[1];
+        const hsize_t B = dd[0], P = channel_first ? dd[2] : dd[1];
         if (B > kMaxCloudsPerDataFile)
             ctx.fail("data", "has shape " + dims_text(dd) + ": " + std::to_string(B) + " clouds, expected at most " +
                                  std::to_string(kMaxCloudsPerDataFile) + " a file");
@@ -296,7 +312,7 @@ std::string read_open_file(const H5::H5File& f, const std::string& file, const D
                                   "the class indices");
         const hsize_t take = std::min<hsize_t>(B, st.wanted);
         // Bounded work and memory: the coordinates read from this file and those kept in all.
-        if ((double)take * (double)P * 3 > (double)kMaxDatasetValues)
+        if ((double)take * (double)P * (double)C > (double)kMaxDatasetValues)
             ctx.fail("data", "has shape " + dims_text(dd) + ": reading " + std::to_string(take) + " clouds of " +
                                  std::to_string(P) + " points is more than the " + std::to_string(kMaxDatasetValues) +
                                  " coordinates a run reads; expected fewer clouds (use --limit)");
@@ -321,20 +337,28 @@ std::string read_open_file(const H5::H5File& f, const std::string& file, const D
 
         // Coordinates, a block of clouds at a time (read as double: float32 and float64 both
         // convert exactly or check cleanly for range).
-        const hsize_t per_cloud = P * 3;
-        const hsize_t block = std::max<hsize_t>(1, (hsize_t)(4u << 20) / std::max<hsize_t>(per_cloud, 1));
-        std::vector<double> buf;
+        const hsize_t per_cloud = P * 3, stored_per_cloud = P * C;
+        const hsize_t block = std::max<hsize_t>(1, (hsize_t)(4u << 20) / std::max<hsize_t>(stored_per_cloud, 1));
+        std::vector<double> buf, xyz;
         const H5::DataSpace file_space = data.getSpace();
         for (hsize_t start = 0; start < take; start += block) {
             const hsize_t n = std::min(block, take - start);
-            buf.resize((std::size_t)(n * per_cloud));
-            const hsize_t off[3] = {start, 0, 0}, cnt[3] = {n, P, 3};
+            buf.resize((std::size_t)(n * stored_per_cloud));
+            const hsize_t off[3] = {start, 0, 0}, cnt[3] = {n, dd[1], dd[2]};
             H5::DataSpace fsel(file_space);
             fsel.selectHyperslab(H5S_SELECT_SET, cnt, off);
             const H5::DataSpace mem(3, cnt);
             data.read(buf.data(), H5::PredType::NATIVE_DOUBLE, mem, fsel);
             for (hsize_t c = 0; c < n; ++c) {
-                const double* src = buf.data() + c * per_cloud;
+                const double* stored = buf.data() + c * stored_per_cloud;
+                const double* src = stored;  // x y z per point
+                if (channel_first || C != 3) {
+                    xyz.resize((std::size_t)per_cloud);
+                    for (hsize_t j = 0; j < P; ++j)
+                        for (hsize_t a = 0; a < 3; ++a)
+                            xyz[(std::size_t)(j * 3 + a)] = channel_first ? stored[a * P + j] : stored[j * C + a];
+                    src = xyz.data();
+                }
                 for (hsize_t k = 0; k < per_cloud; ++k) {
                     const double v = src[k];
                     if (!std::isfinite(v) || std::fabs(v) > (double)std::numeric_limits<float>::max()) {

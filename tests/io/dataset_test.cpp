@@ -321,6 +321,51 @@ TEST_CASE("dataset: layouts, dtypes and path forms of files written here", "[io]
     CHECK(plain.class_names == std::vector<std::string>{"class0", "class1"});
 }
 
+TEST_CASE("dataset: extra channels after x y z and channel-first clouds read as x y z", "[io][dataset]") {
+    testsupport::ScratchDir dir("dataset-channels");
+    const hsize_t B = 3, P = 40;
+    const std::vector<long long> labels = {1, 2, 3};
+    write_valid(dir.file("xyz.h5"), B, P, labels);
+    const Dataset want = load_dataset(dir.file("xyz.h5"), opts(32));
+    const double nan = std::nan("");
+    for (hsize_t C : {6, 4}) {  // [B, P, C]: x y z, then normals (NaN here: they must not be read)
+        std::vector<double> v;
+        for (hsize_t b = 0; b < B; ++b)
+            for (hsize_t p = 0; p < P; ++p)
+                for (hsize_t a = 0; a < C; ++a) v.push_back(a < 3 ? coord(b, p, a) : nan);
+        const std::string f = dir.file("last" + std::to_string(C) + ".h5");
+        {
+            H5Writer w(f);
+            w.doubles("data", {B, P, C}, v);
+            w.ints("label", {B, 1}, labels);
+        }
+        const Dataset got = load_dataset(f, opts(32));
+        CHECK(got.clouds == want.clouds);
+        CHECK(got.labels == want.labels);
+    }
+    for (hsize_t C : {3, 6}) {  // channel-first [B, C, P]
+        std::vector<double> v;
+        for (hsize_t b = 0; b < B; ++b)
+            for (hsize_t a = 0; a < C; ++a)
+                for (hsize_t p = 0; p < P; ++p) v.push_back(a < 3 ? coord(b, p, a) : nan);
+        const std::string f = dir.file("first" + std::to_string(C) + ".h5");
+        {
+            H5Writer w(f);
+            w.doubles("data", {B, C, P}, v);
+            w.ints("label", {B, 1}, labels);
+        }
+        const Dataset got = load_dataset(f, opts(32, "random", 5));
+        CHECK(got.clouds == load_dataset(dir.file("xyz.h5"), opts(32, "random", 5)).clouds);
+    }
+    {
+        H5Writer w(dir.file("ten.h5"));
+        w.doubles("data", {B, P, 10}, std::vector<double>(B * P * 10, 0.5));
+        w.ints("label", {B, 1}, labels);
+    }
+    CHECK_THAT(error_of(dir.file("ten.h5"), opts(32)),
+               Contains("ten.h5") && Contains("[3, 40, 10]") && Contains("up to 9 channels"));
+}
+
 TEST_CASE("dataset: broken files name the file and the problem, and print nothing", "[io][dataset]") {
     H5::Exception::dontPrint();
     testsupport::ScratchDir d("dataset-broken");
