@@ -20,8 +20,9 @@ std::string value_of(std::uint64_t bits, const fx::Format& f) {
     return buf;
 }
 nlohmann::json mismatch_json(const check::LaneMismatch& m, const fx::Format& f) {
-    return {{"word", m.word},
-            {"lane", m.lane},
+    return {{"word", m.word},      // from 0
+            {"line", m.word + 1},  // of the hex file (one word a line)
+            {"lane", m.lane},      // from 0, lane 0 in the low bits
             {"expected_hex", hex_of(m.expected_bits, f.width)},
             {"expected_value", f.to_double(signed_raw(m.expected_bits, f))},
             {"actual_hex", hex_of(m.actual_bits, f.width)},
@@ -51,7 +52,7 @@ std::string first_mismatch_text(const check::StreamComparison& c, const check::D
                                         : std::string("layout unknown");
         return "word " + std::to_string(m.word) + " lane " + std::to_string(m.lane) + " (" + where +
                "): expected " + lane_text(m.expected_bits, s.format) + ", actual " +
-               lane_text(m.actual_bits, s.format);
+               lane_text(m.actual_bits, s.format) + " (line " + std::to_string(m.word + 1) + " of the file; words and lanes from 0)";
     }
     if (c.length_differs())
         return "the first " + std::to_string(c.words_compared) + " words agree; expected " +
@@ -75,7 +76,8 @@ void print_stream_comparison(std::ostream& out, const check::StreamComparison& c
         out << "LENGTH MISMATCH: expected " << c.expected_words << " words, actual " << c.actual_words
             << " words\n";
     if (!c.first.empty()) {
-        out << "first " << c.first.size() << " mismatches (word, lane, expected, actual):\n";
+        out << "first " << c.first.size()
+            << " mismatches (word, lane, expected, actual; word and lane from 0, word w is line w + 1):\n";
         for (const auto& m : c.first)
             out << "  " << m.word << ", " << m.lane << ", " << lane_text(m.expected_bits, f) << ", "
                 << lane_text(m.actual_bits, f) << "\n";
@@ -85,6 +87,7 @@ void print_stream_comparison(std::ostream& out, const check::StreamComparison& c
 
 nlohmann::json stream_comparison_json(const check::StreamComparison& c, const fx::Format& f, int lanes) {
     nlohmann::json j;
+    j["schema"] = kCrosscheckSchema;
     j["identical"] = c.identical();
     j["lanes"] = lanes;
     j["format"] = f.str();
@@ -148,7 +151,8 @@ void print_dump_comparison(std::ostream& out, const check::DumpComparison& c) {
 
 nlohmann::json dump_comparison_json(const check::DumpComparison& c) {
     const auto& m = c.expected;
-    nlohmann::json j = {{"identical", c.identical()},
+    nlohmann::json j = {{"schema", kCrosscheckSchema},
+                        {"identical", c.identical()},
                         {"expected_dir", m.dir},
                         {"actual_dir", c.actual_dir},
                         {"frames", m.frames},

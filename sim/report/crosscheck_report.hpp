@@ -12,6 +12,9 @@
 
 namespace hls4pc::report {
 
+// The `schema` key of crosscheck --json (docs/crosscheck.md).
+inline constexpr const char* kCrosscheckSchema = "hls4pc-sim/crosscheck/1";
+
 void print_stream_comparison(std::ostream& out, const check::StreamComparison& c,
                              const fx::Format& lane_format, int lanes);
 nlohmann::json stream_comparison_json(const check::StreamComparison& c, const fx::Format& lane_format,

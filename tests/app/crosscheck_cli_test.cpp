@@ -37,14 +37,17 @@ TEST_CASE("crosscheck CLI: identical, different, different lengths, bad input", 
     // word 1 lane 1: expected 0xff (-0.0078125) actual 0xfe (-0.015625); word 2 lane 0: 0x40 vs 0x41.
     CHECK_THAT(r.out, Catch::Contains("mismatching lanes: 2") &&
                           Catch::Contains("1, 1, 0xff (-0.0078125), 0xfe (-0.015625)") &&
-                          Catch::Contains("2, 0, 0x40 (0.5), 0x41 (0.5078125)"));
+                          Catch::Contains("2, 0, 0x40 (0.5), 0x41 (0.5078125)") &&
+                          Catch::Contains("word and lane from 0, word w is line w + 1"));
 
     r = run_cli("crosscheck --json --expected " + e + " --actual " + diff + " " + fmt);
     CHECK(r.exit_code == 1);
     const auto j = nlohmann::json::parse(r.out);
     CHECK(j["mismatching_lanes"] == 2);
     CHECK(j["lanes_compared"] == 12);
+    CHECK(j["schema"] == "hls4pc-sim/crosscheck/1");
     CHECK(j["first_mismatches"][0]["word"] == 1);
+    CHECK(j["first_mismatches"][0]["line"] == 2);  // the file's second line
     CHECK(j["first_mismatches"][0]["lane"] == 1);
     CHECK(j["first_mismatches"][0]["expected_value"] == -0.0078125);
     CHECK(j["identical"] == false);

@@ -83,8 +83,10 @@ TEST_CASE("crosscheck: a flipped lane is named by pixel and channel, old manifes
     r = run_cli("crosscheck --json --expected-dir " + expected + " --actual-dir " + actual);
     REQUIRE(r.exit_code == 1);
     const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["schema"] == "hls4pc-sim/crosscheck/1");
     const auto& m = j["first_difference"]["mismatch"];
     CHECK(m["word"] == word);
+    CHECK(m["line"] == word + 1);
     CHECK(m["lane"] == lane);
     CHECK(m["pixel"] == 5);
     CHECK(m["channel"] == channel);
