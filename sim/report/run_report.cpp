@@ -1,5 +1,4 @@
 #include "report/run_report.hpp"
-#include "report/schedule_report.hpp"
 
 #include <cstdio>
 #include <iomanip>
@@ -7,6 +6,8 @@
 
 #include "report/accuracy_report.hpp"
 #include "report/library_compat_report.hpp"
+#include "report/schedule_report.hpp"
+#include "timing/latency_model.hpp"
 
 namespace hls4pc::report {
 
@@ -66,6 +67,8 @@ std::size_t frame_count(const RunSummary& s) { return s.sim ? s.sim->frames.size
 }  // namespace
 
 std::string ii_text(const graph::LatencyParams& l) { return l.ii_fold ? "fold" : std::to_string(l.ii); }
+// The II in cycles: the configured one, or the stage's fold (its latency model's ideal II).
+std::uint64_t ii_value(const graph::StageNode& n) { return timing::latency_model(n.kind()).ideal_ii(n); }
 
 json estimate_json(const timing::Estimate& e, const graph::Graph& g) {
     json j;
@@ -88,7 +91,8 @@ json estimate_json(const timing::Estimate& e, const graph::Graph& g) {
         j["stages"].push_back({{"name", s.name},
                                {"kind", s.kind},
                                {"cycles_per_frame", s.cycles_per_frame},
-                               {"ii", ii_text(g.stages[i].latency)},
+                               {"ii", ii_value(g.stages[i])},
+                               {"ii_fold", g.stages[i].latency.ii_fold},
                                {"pipeline_depth", g.stages[i].latency.depth},
                                {"first_out_cycle", s.first_out},
                                {"last_out_cycle", s.last_out},
@@ -214,7 +218,8 @@ json run_report_json(const RunSummary& s) {
         const auto& node = g.stages[i];
         json st = {{"name", node.name},
                    {"kind", node.kind()},
-                   {"ii", ii_text(node.latency)},
+                   {"ii", ii_value(node)},
+                   {"ii_fold", node.latency.ii_fold},
                    {"pipeline_depth", node.latency.depth},
                    {"schedule_cycles_per_frame", s.estimate.stages[i].cycles_per_frame},
                    {"schedule", graph::schedule_name(s.estimate.stages[i].schedule)},

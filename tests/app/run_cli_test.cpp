@@ -164,6 +164,17 @@ TEST_CASE("run: one simulated frame reports the estimate's cycles/frame, not its
     const auto k = nlohmann::json::parse(testsupport::slurp(two));
     CHECK(k["throughput"]["source"] == "systemc");
     CHECK_FALSE(k["throughput"].contains("note"));
+    // Every stage's II is a number; the pools' is their fold (channels / SIMD words a pixel,
+    // the library's MaxPool1D), flagged ii_fold.
+    int folds = 0;
+    for (const auto& st : k["stages"]) {
+        REQUIRE(st["ii"].is_number_unsigned());
+        if (st["ii_fold"].get<bool>()) {
+            ++folds;
+            CHECK(st["ii"].get<int>() > 1);
+        }
+    }
+    CHECK(folds == 5);
 }
 
 TEST_CASE("run: an output the run would not write is exit 2 before anything runs", "[app][run]") {
