@@ -12,8 +12,6 @@
 #include <set>
 #include <sstream>
 
-#include <spdlog/spdlog.h>
-
 #include "io/hdf5_errors.hpp"
 #include "util/error.hpp"
 #include "util/splitmix.hpp"
@@ -276,9 +274,10 @@ std::string read_open_file(const H5::H5File& f, const std::string& file, const D
                                  "or channel-first [clouds, 3..9, points])");
         const hsize_t C = channel_first ? dd[1] : dd[2];
         if (channel_first || C != 3)
-            spdlog::info("{}: 'data' is [{}, {}, {}]: {}x y z are channels 0-2{}", file, dd[0], dd[1], dd[2],
-                         channel_first ? "channel-first [clouds, channels, points]; " : "",
-                         C > 3 ? ", the other " + std::to_string(C - 3) + " (normals?) are not read" : "");
+            out.notes.push_back(file + ": 'data' is " + dims_text(dd) + ": " +
+                                (channel_first ? "channel-first [clouds, channels, points]; " : "") +
+                                "x y z are channels 0-2" +
+                                (C > 3 ? ", the other " + std::to_string(C - 3) + " (normals?) are not read" : ""));
         const H5::DataType dt = data.getDataType();
         if (dt.getClass() != H5T_FLOAT)
             ctx.fail("data", "has " + type_text(dt) + " elements, expected float32 (or float64) coordinates");

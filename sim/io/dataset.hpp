@@ -36,6 +36,9 @@ struct Dataset {
                                              // at least `classes` entries
     std::vector<std::string> files;          // the .h5 files read, in order
     std::string layout;                      // "modelnet40" or "scanobjectnn"
+    // What a reader should be told about how files were read (one line each; e.g. a
+    // channel-first or more-channel `data`): the io layer does not log, its caller does.
+    std::vector<std::string> notes;
     // What describe() reports: the path given to load_dataset and the selection used.
     std::string source;
     std::string selection;

@@ -47,6 +47,7 @@ accuracy::LabelledClouds load_data(const RunOptions& o, const Pipeline& p) {
     dopt.limit = pick == io::CloudPick::First ? o.limit : 0;  // the others choose among all
     dopt.classes = p.model.classes;
     io::Dataset ds = io::load_dataset(o.data, dopt);
+    for (const auto& n : ds.notes) spdlog::info("{}", n);
     d.clouds = std::move(ds.clouds);
     d.labels = std::move(ds.labels);
     if (pick != io::CloudPick::First) {

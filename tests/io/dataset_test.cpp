@@ -327,6 +327,7 @@ TEST_CASE("dataset: extra channels after x y z and channel-first clouds read as 
     const std::vector<long long> labels = {1, 2, 3};
     write_valid(dir.file("xyz.h5"), B, P, labels);
     const Dataset want = load_dataset(dir.file("xyz.h5"), opts(32));
+    CHECK(want.notes.empty());
     const double nan = std::nan("");
     for (hsize_t C : {6, 4}) {  // [B, P, C]: x y z, then normals (NaN here: they must not be read)
         std::vector<double> v;
@@ -342,6 +343,8 @@ TEST_CASE("dataset: extra channels after x y z and channel-first clouds read as 
         const Dataset got = load_dataset(f, opts(32));
         CHECK(got.clouds == want.clouds);
         CHECK(got.labels == want.labels);
+        REQUIRE(got.notes.size() == 1);
+        CHECK_THAT(got.notes[0], Contains("not read"));
     }
     for (hsize_t C : {3, 6}) {  // channel-first [B, C, P]
         std::vector<double> v;
@@ -356,6 +359,8 @@ TEST_CASE("dataset: extra channels after x y z and channel-first clouds read as 
         }
         const Dataset got = load_dataset(f, opts(32, "random", 5));
         CHECK(got.clouds == load_dataset(dir.file("xyz.h5"), opts(32, "random", 5)).clouds);
+        REQUIRE(got.notes.size() == 1);  // said once, by the caller (the io layer does not log)
+        CHECK_THAT(got.notes[0], Contains("channel-first"));
     }
     {
         H5Writer w(dir.file("ten.h5"));
