@@ -350,9 +350,8 @@ template <class T, class Kernel>
 void MvauEngine::run_integer(const Kernel& k, std::vector<T>& x, std::int64_t offset, const std::int64_t* in,
                              std::size_t pixels, std::int64_t* out, MvauCounters& cnt) {
     const std::size_t C_in = (std::size_t)cfg_.in_channels, xs = k.x_stride();
-    const std::size_t n_in = pixels * C_in, n_out = pixels * (std::size_t)cfg_.out_channels;
+    const std::size_t n_in = pixels * C_in;
     if (x.size() < pixels * xs) x.resize(pixels * xs);
-    if (y_i32_.size() < n_out) y_i32_.resize(n_out);
     const std::int64_t lo = cfg_.input.min_raw(), hi = cfg_.input.max_raw();
     std::int64_t mn = lo, mx = hi;
     for (std::size_t p = 0; in && p < pixels; ++p) {
@@ -410,8 +409,6 @@ void MvauEngine::finish_outputs(const T* y, std::size_t row0, std::size_t pixels
                 };
                 return L.bytes == 1 ? to((std::uint8_t*)into_->packed_data()) : to((std::int16_t*)into_->packed_data());
             }
-        }
-        if constexpr (std::is_same_v<T, std::int32_t>) {
             if (window_) {  // the chunk's rows into scratch, then into their windows' maxima
                 auto& rows = window_rows_;
                 if (rows.size() < pixels * C_out) rows.resize(pixels * C_out);
@@ -473,12 +470,7 @@ void MvauEngine::run(const std::int64_t* in, std::size_t pixels, Frame& out, Mva
                 run_gemm(in, pixels, out.data(), x_double_, y_double_, wt_double_, local);
             break;
     }
-    if (counters) {
-        counters->mul += local.mul;
-        counters->acc += local.acc;
-        counters->bias += local.bias;
-        counters->output += local.output;
-    }
+    add_counters(local, counters);
 }
 
 void MvauEngine::run(const Frame& in, Frame& out, MvauCounters* counters) {
@@ -491,6 +483,14 @@ void MvauEngine::run(const Frame& in, Frame& out, MvauCounters* counters) {
     } else {
         run(in.data(), pixels, out, counters);
     }
+}
+
+void MvauEngine::add_counters(const MvauCounters& run, MvauCounters* total) {
+    if (!total) return;
+    total->mul += run.mul;
+    total->acc += run.acc;
+    total->bias += run.bias;
+    total->output += run.output;
 }
 
 std::int64_t* MvauEngine::output_rows(Frame& out, std::size_t pixels) {
@@ -560,12 +560,7 @@ void MvauEngine::run_prepacked(std::size_t pixels, Frame& out, MvauCounters* cou
         else
             run_integer(int16_, x_i16_, 0, nullptr, pixels, o, local);
     }
-    if (counters) {
-        counters->mul += local.mul;
-        counters->acc += local.acc;
-        counters->bias += local.bias;
-        counters->output += local.output;
-    }
+    add_counters(local, counters);
 }
 
 // For the shared halves (mvau_engine_halves.cpp).

@@ -131,6 +131,8 @@ private:
     template <class T, class Kernel>
     void run_integer(const Kernel& k, std::vector<T>& x, std::int64_t offset, const std::int64_t* in,
                      std::size_t pixels, std::int64_t* out, MvauCounters& cnt);
+    // A run's counters added to the caller's (when given).
+    static void add_counters(const MvauCounters& run, MvauCounters* total);
     // The packed input sized for `pixels` rows (a producer then writes them), and its data.
     void* packed_rows(std::size_t pixels);
     void* packed_data();

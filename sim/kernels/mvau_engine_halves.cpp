@@ -97,12 +97,7 @@ void MvauEngine::run_shared_halves(const Frame& in, const std::vector<std::uint3
                           : run_halves_with(int16_half_, x_i16_, 0, in, left_key, right_key, rows, out, local);
     if (!done) return plain();  // a raw outside Input: run() reports it as mvau_layer would
     last_shared_ = rep_row_[0].size() + rep_row_[1].size();
-    if (counters) {
-        counters->mul += local.mul;
-        counters->acc += local.acc;
-        counters->bias += local.bias;
-        counters->output += local.output;
-    }
+    add_counters(local, counters);
 }
 
 }  // namespace hls4pc::kernels
