@@ -12,6 +12,7 @@
 #include "check/dump_directory.hpp"
 #include "check/library_compat.hpp"
 #include "report/accuracy_report.hpp"
+#include "report/html_report.hpp"
 #include "report/library_compat_report.hpp"
 #include "report/resources_report.hpp"
 #include "report/run_report.hpp"
@@ -29,7 +30,7 @@ const char* kDefaultSweep = "4/4,6/6,8/4,8/8,16/16";
 // The session's options and where `run` writes what it returns ("" = not written).
 struct RunCliOptions {
     session::RunOptions run;
-    std::string report, dump_dir, vcd, confusion, sweep_csv, sweep_svg, write_depths;
+    std::string report, html, dump_dir, vcd, confusion, sweep_csv, sweep_svg, write_depths;
 };
 
 // --write-depths needs FIFOs a SystemC run sized and a place to write them: both checked
@@ -58,6 +59,9 @@ void check_outputs_are_written(const RunCliOptions& o) {
         refuse("--vcd", o.vcd,
                std::string("traces the SystemC run, and a ") + (r.functional ? "--functional" : "--float") +
                    " run has none; drop " + (r.functional ? "--functional" : "--float"));
+    if (!o.html.empty() && r.float_only)
+        refuse("--html", o.html, "draws the fixed-point pipeline, and a --float run has none; drop --float");
+    if (!o.html.empty()) check_output_file(o.html, "--html");
     if (!o.dump_dir.empty() && r.float_only)
         refuse("--dump-dir", o.dump_dir, "dumps the fixed-point streams, and a --float run has none; drop --float");
     if (!o.confusion.empty() && r.synthetic)
@@ -115,7 +119,7 @@ int run_pipeline(RunCliOptions o) {
                             report::sweep_svg(sweep, r.evaluation->has_float ? r.evaluation->float_metrics.oa() : -1,
                                               r.graph->model_name + ": accuracy against model size"));
     }
-    if (!o.report.empty()) {
+    if (!o.report.empty() || !o.html.empty()) {
         nlohmann::json j = report::run_report_json(s);
         j["resources"] = report::resources_json(r.resources);
         if (!sweep.empty()) {
@@ -127,7 +131,8 @@ int run_pipeline(RunCliOptions o) {
                                                 {"agreement_fixed_float", row.agreement ? nlohmann::json(*row.agreement)
                                                                                         : nlohmann::json(nullptr)}});
         }
-        write_text_file(o.report, j.dump(2) + "\n");
+        if (!o.report.empty()) write_text_file(o.report, j.dump(2) + "\n");
+        if (!o.html.empty()) write_text_file(o.html, report::html_report(j));
     }
     if (!o.write_depths.empty()) write_text_file(o.write_depths, fifo_depths_config_yaml(o.run, r));
     if (dump) dump->commit();
@@ -181,6 +186,9 @@ void add_run_command(CLI::App& parent, CommandRun& run) {
     cmd->add_option("--compare-frames", o->run.compare_frames, "frames for the per-layer fixed-vs-float errors");
     cmd->add_option("--threads", o->run.threads, "worker threads of the accuracy run")->check(CLI::Range(1, 256));
     cmd->add_option("--report", o->report, "write the JSON report (docs/run-report.md) to this file");
+    cmd->add_option("--html", o->html,
+                    "write the report as one self-contained HTML page: dataflow graph, stages over time, fullest "
+                    "FIFOs, resources, accuracy (docs/html-report.md)");
     cmd->add_option("--dump-dir", o->dump_dir, "write every stream of the first --frames frames as hex dumps: DIR/<frame>/<index>_<stage>_<port>.hex "
                     "and DIR/manifest.json (docs/crosscheck.md)");
     cmd->add_option("--vcd", o->vcd, "write FIFO occupancy and stage states as a VCD trace");

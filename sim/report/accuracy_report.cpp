@@ -29,6 +29,7 @@ json accuracy_json(const accuracy::Evaluation& e) {
     j["per_class"] = json::array();
     for (const auto& c : m.per_class)
         j["per_class"].push_back({{"name", c.name}, {"correct", c.correct}, {"total", c.total}});
+    j["confusion"] = m.confusion;  // [true class][predicted class], per_class's order
     j["input_overflows"] = e.input_overflows;
     if (e.has_float) {
         j["agreement_fixed_float"] = e.agreement;

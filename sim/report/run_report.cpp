@@ -64,6 +64,35 @@ std::int64_t predicted_of(const RunSummary& s, std::size_t f) {
 }
 std::size_t frame_count(const RunSummary& s) { return s.sim ? s.sim->frames.size() : s.functional.size(); }
 
+std::string endpoint_name(const graph::Graph& g, int stage, const char* io) {
+    return stage >= 0 ? g.stages[(std::size_t)stage].name : io;
+}
+
+// Who writes and who reads a FIFO: the graph's edges, so that a reader of the JSON (and the
+// HTML report) can draw the dataflow graph without parsing "<producer>-><consumer>".
+void add_endpoints(json& fj, const graph::Graph& g, const graph::Channel& c) {
+    fj["producer"] = endpoint_name(g, c.producer, "source");
+    fj["producer_port"] = c.producer_port;
+    fj["consumer"] = endpoint_name(g, c.consumer, "sink");
+    fj["consumer_port"] = c.consumer_port;
+}
+
+// The graph's FIFOs as the estimate sizes them (no simulation): estimate and functional runs.
+json estimate_fifos_json(const timing::Estimate& e, const graph::Graph& g) {
+    json a = json::array();
+    for (std::size_t i = 0; i < g.channels.size(); ++i) {
+        json fj = {{"name", g.channels[i].name},
+                   {"width_bits", g.channels[i].width_bits()},
+                   {"words_per_token", g.channels[i].words_per_token},
+                   {"depth", i < e.fifo_depths.size() ? e.fifo_depths[i] : 0},
+                   {"depth_auto", !g.channels[i].depth.has_value()},
+                   {"occupancy_one_frame", i < e.fifo_occupancy.size() ? e.fifo_occupancy[i] : 0}};
+        add_endpoints(fj, g, g.channels[i]);
+        a.push_back(fj);
+    }
+    return a;
+}
+
 }  // namespace
 
 std::string ii_text(const graph::LatencyParams& l) { return l.ii_fold ? "fold" : std::to_string(l.ii); }
@@ -103,6 +132,7 @@ json estimate_json(const timing::Estimate& e, const graph::Graph& g) {
                                {"loops", loops_json(s.loops)},
                                {"notes", s.notes}});
     }
+    j["fifos"] = estimate_fifos_json(e, g);
     j["library_compat"] = library_compat_json(g, check::library_compatibility(g));
     return j;
 }
@@ -237,10 +267,12 @@ json run_report_json(const RunSummary& s) {
         if (s.sim) {
             const auto& ss = s.sim->stages[i];
             for (const auto& stat : systemc::stage_statistics()) st[stat.key] = ss.*stat.member;
+            st["frames"] = json::array();
+            for (const auto& span : ss.frames) st["frames"].push_back({{"start", span.start}, {"end", span.end}});
         }
         j["stages"].push_back(st);
     }
-    j["fifos"] = json::array();
+    j["fifos"] = s.sim ? json::array() : estimate_fifos_json(s.estimate, g);
     if (s.sim)
         for (std::size_t i = 0; i < s.sim->fifos.size(); ++i) {
             const auto& f = s.sim->fifos[i];
@@ -250,6 +282,8 @@ json run_report_json(const RunSummary& s) {
                        {"depth_auto", f.depth_auto}};
             for (const auto& stat : systemc::fifo_statistics()) fj[stat.key] = f.*stat.member;
             fj["min_depth"] = f.min_depth >= 0 ? json(f.min_depth) : json(nullptr);
+            add_endpoints(fj, g, g.channels[i]);
+            fj["occupancy"] = {{"bin_cycles", f.occupancy.bin_cycles}, {"max_words", f.occupancy.max_words}};
             j["fifos"].push_back(fj);
         }
     j["fifo_sizing"] = s.fifo_sizing;

@@ -14,6 +14,7 @@
 
 #include "kernels/kernel_common.hpp"
 #include "systemc/activity.hpp"
+#include "systemc/occupancy_profile.hpp"
 #include "trace/vcd_writer.hpp"
 
 namespace hls4pc::systemc {
@@ -44,6 +45,7 @@ public:
     std::uint64_t max_occupancy() const { return max_occupancy_; }
     std::uint64_t words_written() const { return words_written_; }
     int words_per_token() const { return words_per_token_; }
+    OccupancyTrace occupancy_trace(std::uint64_t end_cycle) { return profile_.finish(end_cycle); }
     void trace(trace::VcdWriter* vcd, int var) {
         vcd_ = vcd;
         vcd_var_ = var;
@@ -61,7 +63,9 @@ private:
     void enqueue(std::uint32_t frame, kernels::Frame&& values);
     kernels::Frame spare();       // an empty buffer, recycled when one is
     void traced() {
-        if (vcd_) vcd_->change(now_cycles(), vcd_var_, occupancy_);
+        const std::uint64_t t = now_cycles();
+        profile_.change(t, occupancy_);
+        if (vcd_) vcd_->change(t, vcd_var_, occupancy_);
     }
     std::string name_;
     int words_per_token_;
@@ -79,6 +83,7 @@ private:
     bool writer_waiting_ = false, reader_waiting_ = false;
     std::uint64_t occupancy_ = 0, max_occupancy_ = 0, words_written_ = 0;
     sc_core::sc_event written_, read_;
+    OccupancyProfile profile_;
     trace::VcdWriter* vcd_ = nullptr;
     int vcd_var_ = -1;
     std::vector<kernels::Frame>* tap_ = nullptr;

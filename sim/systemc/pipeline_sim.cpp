@@ -175,6 +175,7 @@ SimResult simulate(const graph::Graph& g, const std::vector<std::uint64_t>& dept
         st.schedule_cycles = m.schedule().busy_cycles();
         st.notes = m.schedule().notes;
         st.counters = m.counters();
+        st.frames = m.frame_spans();
         result.stages.push_back(std::move(st));
     }
     for (std::size_t i = 0; i < fifos.size(); ++i) {
@@ -186,6 +187,7 @@ SimResult simulate(const graph::Graph& g, const std::vector<std::uint64_t>& dept
         f.depth_auto = !g.channels[i].depth.has_value();
         f.max_occupancy = fifos[i]->max_occupancy();
         f.words = fifos[i]->words_written();
+        f.occupancy = fifos[i]->occupancy_trace(result.end_cycle);
         result.fifos.push_back(f);
     }
     for (std::size_t f = 0; f < result.frames.size(); ++f)

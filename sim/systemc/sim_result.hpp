@@ -13,6 +13,20 @@ namespace hls4pc::systemc {
 enum class StageState : std::uint8_t { Idle = 0, Busy = 1, StallIn = 2, StallOut = 3, Done = 4 };
 const char* to_string(StageState s);
 
+// When a stage worked on one frame: from its first read (or first busy step, for a stage
+// whose first step reads nothing) to the end of its last write. The HTML report's Gantt chart.
+struct FrameSpan {
+    std::uint64_t start = 0, end = 0;  // cycles
+};
+
+// A FIFO's occupancy over the run at a fixed resolution: the most words it held in each of
+// `max_words.size()` equal spans of `bin_cycles` cycles from cycle 0. Kept at a bounded
+// size whatever the run's length (systemc/occupancy_profile.hpp), for the HTML report.
+struct OccupancyTrace {
+    std::uint64_t bin_cycles = 1;
+    std::vector<std::uint64_t> max_words;
+};
+
 struct StageStats {
     std::string name, kind;
     std::uint64_t busy = 0, stall_in = 0, stall_out = 0, idle = 0;  // cycles; they sum to the run's cycles
@@ -21,6 +35,7 @@ struct StageStats {
     std::uint64_t schedule_cycles = 0;  // the latency model's cycles a frame (busy when never stalled)
     std::vector<std::string> notes;     // the latency model's notes
     functional::StageCounters counters; // overflows and hazards, all frames
+    std::vector<FrameSpan> frames;      // one a frame the stage finished
 };
 
 struct FifoStats {
@@ -32,6 +47,7 @@ struct FifoStats {
     std::uint64_t max_occupancy = 0;  // words
     std::uint64_t words = 0;          // written in the run
     std::int64_t min_depth = -1;      // smallest depth with the same throughput, -1 = not searched
+    OccupancyTrace occupancy;
 };
 
 // The statistics every stage and FIFO of a SystemC run keeps, declared once: the run

@@ -50,9 +50,11 @@ void StageModule::resume() {
                                                    kernel_ ? &pending_[port_] : nullptr))
                         return;
                     first_read_ = false;
+                    start_frame();
                     ++tokens_in_;
                 }
             doing_ = Doing::Busy;
+            start_frame();
             if (s.cycles) {
                 activity_.set(StageState::Busy);
                 sc_core::next_trigger(cycles(s.cycles));
@@ -129,12 +131,21 @@ bool StageModule::write_token(std::size_t p) {
     return true;
 }
 
+void StageModule::start_frame() {
+    if (started_) return;
+    started_ = true;
+    spans_.push_back(FrameSpan{now_cycles(), 0});
+}
+
 void StageModule::end_frame() {
     for (std::size_t p = 0; p < 2; ++p)
         if (outbox_pos_[p] < outbox_[p].size() || !pending_[p].empty())
             throw std::logic_error(activity_.name() + ": frame " + std::to_string(frame_) +
                                    " ended with unsent outputs or unused inputs (latency model and kernel disagree)");
     ++frames_done_;
+    start_frame();  // a frame of no steps at all still gets its (empty) span
+    spans_.back().end = now_cycles();
+    started_ = false;
     activity_.set(StageState::Idle);
     ++frame_;
     first_read_ = first_write_ = true;

@@ -51,6 +51,7 @@ public:
     std::uint64_t tokens_in() const { return tokens_in_; }
     std::uint64_t tokens_out() const { return tokens_out_; }
     const timing::FrameSchedule& schedule() const { return schedule_; }
+    const std::vector<FrameSpan>& frame_spans() const { return spans_; }
     std::unique_ptr<functional::StageKernel> release_kernel() { return std::move(kernel_); }  // after the run
 
 private:
@@ -58,6 +59,7 @@ private:
     void compute();                 // the kernel on the pixels read since the last write
     bool write_token(std::size_t p);  // false: waits for room
     void end_frame();
+    void start_frame();  // the span's start, once a frame
 
     timing::FrameSchedule schedule_;
     ScheduleCursor at_;
@@ -67,11 +69,13 @@ private:
     std::uint32_t token_ = 0;
     std::uint64_t frame_ = 0;
     bool first_read_ = true, first_write_ = true;  // of the frame
+    bool started_ = false;                          // the frame's span has its start
     std::unique_ptr<functional::StageKernel> kernel_;
     std::vector<PortBinding> in_, out_;
     std::uint64_t frames_;
     Activity activity_;
     std::vector<functional::StageCounters> per_frame_;
+    std::vector<FrameSpan> spans_;
     std::array<kernels::Frame, 2> pending_;      // values read since the last kernel call
     // Values computed, not yet written: outbox_[p] from outbox_pos_[p] on (whole tokens).
     std::array<kernels::Frame, 2> outbox_;

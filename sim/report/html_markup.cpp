@@ -1,0 +1,74 @@
+#include "report/html_markup.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace hls4pc::report::html {
+
+std::string escape(const std::string& s) {
+    std::string o;
+    o.reserve(s.size());
+    for (char c : s) {
+        switch (c) {
+            case '<': o += "&lt;"; break;
+            case '>': o += "&gt;"; break;
+            case '&': o += "&amp;"; break;
+            case '"': o += "&quot;"; break;
+            case '\'': o += "&#39;"; break;
+            default: o += c;
+        }
+    }
+    return o;
+}
+
+std::string grouped(double v, int decimals) {
+    if (!std::isfinite(v)) return "n/a";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, std::fabs(v));
+    std::string digits = buf, frac;
+    if (const auto dot = digits.find('.'); dot != std::string::npos) {
+        frac = digits.substr(dot);
+        digits.resize(dot);
+    }
+    std::string out;
+    for (std::size_t i = 0; i < digits.size(); ++i) {
+        if (i && (digits.size() - i) % 3 == 0) out += ',';
+        out += digits[i];
+    }
+    return (v < 0 && (out != "0" || frac.find_first_not_of(".0") != std::string::npos) ? "-" : "") + out + frac;
+}
+
+std::string tick(double v) {
+    const double a = std::fabs(v);
+    char buf[32];
+    auto with = [&](double scaled, const char* unit) {
+        std::snprintf(buf, sizeof buf, "%g%s", std::round(scaled * 100) / 100, unit);
+        return std::string(buf);
+    };
+    if (a >= 1e9) return with(v / 1e9, "G");
+    if (a >= 1e6) return with(v / 1e6, "M");
+    if (a >= 1e3) return with(v / 1e3, "k");
+    return with(v, "");
+}
+
+double tick_step(double max, int target) {
+    if (!(max > 0)) return 1;
+    const double raw = max / target;
+    const double mag = std::pow(10, std::floor(std::log10(raw)));
+    const double f = raw / mag;
+    return (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * mag;
+}
+
+std::string percent(double fraction, int decimals) {
+    if (!std::isfinite(fraction)) return "n/a";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.*f%%", decimals, 100 * fraction);
+    return buf;
+}
+
+const char* frame_color(std::size_t frame) {
+    static const char* kColors[] = {"#3b75af", "#ef8636", "#519e3e", "#c53a32", "#8d69b8", "#84584e", "#d57dbf", "#7f7f7f"};
+    return kColors[frame % (sizeof kColors / sizeof kColors[0])];
+}
+
+}  // namespace hls4pc::report::html

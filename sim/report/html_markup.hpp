@@ -1,0 +1,28 @@
+// What the HTML report's sections share: escaping, numbers people read at a glance, and the
+// colours of the stage states. The report is static markup (inline CSS and SVG, no script):
+// it renders in any browser, offline, and in a mail client's viewer.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace hls4pc::report::html {
+
+std::string escape(const std::string& s);  // text and attribute values
+// 556547 -> "556,547"; fractional values keep `decimals` digits.
+std::string grouped(double v, int decimals = 0);
+// An axis tick: 1500000 -> "1.5M", 250000 -> "250k", 12 -> "12" (never an exponent).
+std::string tick(double v);
+// The step of about `target` ticks over [0, max]: 1, 2 or 5 times a power of ten.
+double tick_step(double max, int target = 6);
+std::string percent(double fraction, int decimals = 1);
+
+// The stage states' colours, the same in the graph, the legend and the tables.
+inline constexpr const char* kBusyColor = "#2e9d4e";
+inline constexpr const char* kStallInColor = "#f0a030";
+inline constexpr const char* kStallOutColor = "#d64040";
+inline constexpr const char* kIdleColor = "#c8c8c8";
+// Frames of a Gantt chart, in turn.
+const char* frame_color(std::size_t frame);
+
+}  // namespace hls4pc::report::html
