@@ -9,10 +9,10 @@
 #include <regex>
 #include <string>
 
+#include "support/html_run.hpp"
 #include "support/run_cli.hpp"
 #include "support/scratch.hpp"
 
-using testsupport::run_cli;
 using testsupport::ScratchDir;
 using testsupport::shell_word;
 using testsupport::slurp;
@@ -23,12 +23,6 @@ std::string chromium() {
     for (const char* p : {"/usr/bin/chromium", "/usr/bin/chromium-browser"})
         if (std::filesystem::exists(p)) return p;
     return "";
-}
-
-std::size_t count(const std::string& text, const std::string& what) {
-    std::size_t n = 0;
-    for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + what.size())) ++n;
-    return n;
 }
 
 // Headless chromium on `page` with `mode` (--dump-dom or --screenshot=F); stdout to `out`,
@@ -53,21 +47,19 @@ TEST_CASE("the default run's HTML report in headless chromium: renders, a node a
         return;
     }
     ScratchDir dir("html-browser");
-    const std::string report = dir.file("run.json"), html = dir.file("run.html");
-    const auto r = run_cli("run --frames 2 --report " + report + " --html " + html);
-    INFO(r.err);
-    REQUIRE(r.exit_code == 0);
-    const auto j = nlohmann::json::parse(slurp(report));
+    const auto run = testsupport::default_run_with_html(dir);
+    const auto& j = run.report;
+    const std::string& html = run.html_path;
 
     const std::string dom = dir.file("dom.html"), dom_log = dir.file("dom.log");
     const int status = browse(exe, dir, "--dump-dom", html, dom, dom_log);
     const std::string parsed = slurp(dom), log = slurp(dom_log);
     INFO("chromium log:\n" << log);
     REQUIRE(status == 0);
-    CHECK(count(parsed, "class=\"stage-node") == j["stages"].size());
-    CHECK(count(parsed, "class=\"fifo-edge\"") == j["fifos"].size());
-    CHECK(count(parsed, "class=\"stage-node bottleneck\"") == 1);
-    CHECK(count(parsed, "<svg") >= 4);  // dataflow, timeline, FIFOs, confusion
+    CHECK(testsupport::occurrences(parsed, "class=\"stage-node") == j["stages"].size());
+    CHECK(testsupport::occurrences(parsed, "class=\"fifo-edge\"") == j["fifos"].size());
+    CHECK(testsupport::occurrences(parsed, "class=\"stage-node bottleneck\"") == 1);
+    CHECK(testsupport::occurrences(parsed, "<svg") >= 4);  // dataflow, timeline, FIFOs, confusion
     // The browser's console messages are logged as CONSOLE(...) / "Uncaught ..." lines.
     CHECK(!std::regex_search(log, std::regex("CONSOLE|Uncaught|SyntaxError|ERROR:.*(html|svg)", std::regex::icase)));
 
@@ -86,6 +78,6 @@ TEST_CASE("the default run's HTML report in headless chromium: renders, a node a
     // A blank page of that size compresses to a few KiB; the graph, charts and text do not.
     CHECK(image.size() > 60 * 1024);
     WARN("chromium rendered " << html << ": " << image.size() << " bytes of PNG, DOM "
-                              << count(parsed, "class=\"stage-node") << " stage nodes, "
-                              << count(parsed, "class=\"fifo-edge\"") << " FIFO edges");
+                              << testsupport::occurrences(parsed, "class=\"stage-node") << " stage nodes, "
+                              << testsupport::occurrences(parsed, "class=\"fifo-edge\"") << " FIFO edges");
 }

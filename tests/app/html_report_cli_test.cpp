@@ -7,6 +7,7 @@
 #include <regex>
 #include <string>
 
+#include "support/html_run.hpp"
 #include "support/run_cli.hpp"
 #include "support/scratch.hpp"
 
@@ -17,43 +18,34 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-std::size_t count(const std::string& text, const std::string& what) {
-    std::size_t n = 0;
-    for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + what.size())) ++n;
-    return n;
-}
-
 // Self-contained: nothing a browser would fetch or run.
 void check_self_contained(const std::string& html) {
     CHECK(html.rfind("<!DOCTYPE html>", 0) == 0);
     CHECK(html.find("</html>") != std::string::npos);
-    CHECK(count(html, "<script") == 0);
-    CHECK(count(html, " src=") == 0);
-    CHECK(count(html, "<link") == 0);
-    CHECK(count(html, "url(http") == 0);
+    CHECK(testsupport::occurrences(html, "<script") == 0);
+    CHECK(testsupport::occurrences(html, " src=") == 0);
+    CHECK(testsupport::occurrences(html, "<link") == 0);
+    CHECK(testsupport::occurrences(html, "url(http") == 0);
     // The only URL is the SVG namespace name, which nothing loads.
-    CHECK(count(html, "http") == count(html, "xmlns=\"http://www.w3.org/2000/svg\""));
+    CHECK(testsupport::occurrences(html, "http") == testsupport::occurrences(html, "xmlns=\"http://www.w3.org/2000/svg\""));
 }
 
 }  // namespace
 
 TEST_CASE("run --html: one node a stage, one edge a FIFO, the bottleneck, frames over time, accuracy", "[app][html]") {
     ScratchDir dir("html-run");
-    const std::string report = dir.file("run.json"), html = dir.file("run.html");
-    const auto r = run_cli("run --frames 2 --report " + report + " --html " + html);
-    INFO(r.err);
-    REQUIRE(r.exit_code == 0);
-    const auto j = nlohmann::json::parse(slurp(report));
-    const std::string page = slurp(html);
+    const auto run = testsupport::default_run_with_html(dir);
+    const auto& j = run.report;
+    const std::string& page = run.page;
     check_self_contained(page);
 
     const auto& stages = j["stages"];
     const auto& fifos = j["fifos"];
     REQUIRE(stages.size() > 50);
-    CHECK(count(page, "<g class=\"stage-node") == stages.size());
-    CHECK(count(page, "<g class=\"fifo-edge\"") == fifos.size());
-    CHECK(count(page, "<g class=\"io-node\"") == 2);
-    CHECK(count(page, "class=\"stage-node bottleneck\"") == 1);
+    CHECK(testsupport::occurrences(page, "<g class=\"stage-node") == stages.size());
+    CHECK(testsupport::occurrences(page, "<g class=\"fifo-edge\"") == fifos.size());
+    CHECK(testsupport::occurrences(page, "<g class=\"io-node\"") == 2);
+    CHECK(testsupport::occurrences(page, "class=\"stage-node bottleneck\"") == 1);
     const std::string bottleneck = j["throughput"]["bottleneck"];
     CHECK_THAT(page, Contains("class=\"stage-node bottleneck\" data-stage=\"" + bottleneck + "\""));
     for (const auto& f : fifos) {  // each by its name, '>' escaped
@@ -61,8 +53,8 @@ TEST_CASE("run --html: one node a stage, one edge a FIFO, the bottleneck, frames
         for (std::size_t p; (p = name.find('>')) != std::string::npos;) name.replace(p, 1, "&gt;");
         CHECK_THAT(page, Contains("data-fifo=\"" + name + "\""));
     }
-    CHECK(count(page, "class=\"gantt-bar\"") == 2 * stages.size());
-    CHECK(count(page, "class=\"occupancy-chart\"") == 6);
+    CHECK(testsupport::occurrences(page, "class=\"gantt-bar\"") == 2 * stages.size());
+    CHECK(testsupport::occurrences(page, "class=\"occupancy-chart\"") == 6);
     // A data set ran (the bundled procedural40): the classes by name and the confusion matrix.
     const auto& classes = j["accuracy"]["per_class"];
     REQUIRE(classes.size() == 40);
@@ -114,11 +106,11 @@ TEST_CASE("estimate --html: the graph from the latency models, each stage's outp
     const auto j = nlohmann::json::parse(slurp(report));
     const std::string page = slurp(html);
     check_self_contained(page);
-    CHECK(count(page, "<g class=\"stage-node") == j["stages"].size());
-    CHECK(count(page, "<g class=\"fifo-edge\"") == j["fifos"].size());
+    CHECK(testsupport::occurrences(page, "<g class=\"stage-node") == j["stages"].size());
+    CHECK(testsupport::occurrences(page, "<g class=\"fifo-edge\"") == j["fifos"].size());
     CHECK(j["fifos"].size() >= j["stages"].size());
-    CHECK(count(page, "class=\"gantt-bar\"") == j["stages"].size());
-    CHECK(count(page, "class=\"stage-node bottleneck\"") == 1);
+    CHECK(testsupport::occurrences(page, "class=\"gantt-bar\"") == j["stages"].size());
+    CHECK(testsupport::occurrences(page, "class=\"stage-node bottleneck\"") == 1);
     CHECK_THAT(page, Contains("(estimate)"));
     CHECK_THAT(page, Contains("the paper's figures"));  // the preset's published figures, beside
     CHECK_THAT(page, Contains("OVER"));                  // the paper preset does not fit the ZC706
