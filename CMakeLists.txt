@@ -53,6 +53,9 @@ add_custom_command(OUTPUT ${HLS4PC_PROJECT_FILES_CPP}
                    COMMENT "sim/export/project_files -> project_files.cpp")
 list(APPEND HLS4PC_LIB_SOURCES ${HLS4PC_PROJECT_FILES_CPP})
 add_library(hls4pc STATIC ${HLS4PC_LIB_SOURCES})
+# The VCD trace's $version names the version, as --version does (sim/trace/vcd_writer.cpp).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/sim/trace/vcd_writer.cpp PROPERTIES
+                            COMPILE_DEFINITIONS "HLS4PC_VERSION=\"${PROJECT_VERSION}\"")
 target_include_directories(hls4pc PUBLIC ${CMAKE_SOURCE_DIR}/sim)
 target_compile_definitions(hls4pc PUBLIC SC_INCLUDE_FX HLS4PC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(hls4pc PUBLIC PkgConfig::SYSTEMC Eigen3::Eigen spdlog::spdlog

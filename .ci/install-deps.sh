@@ -5,7 +5,8 @@
 #   bash .ci/install-deps.sh --fuzz    also clang and its runtime (libFuzzer) for fuzz/run.sh
 set -euo pipefail
 packages=(cmake g++ make pkg-config libsystemc-dev libeigen3-dev libspdlog-dev catch2 libhdf5-dev
-          nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libtinyxml2-dev python3-numpy python3-h5py python3-yaml)
+          nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libtinyxml2-dev python3-numpy python3-h5py python3-yaml
+          gtkwave)  # gtkwave: its vcd2fst/fst2vcd read the --vcd traces back in the tests
 for arg in "$@"; do
   case "$arg" in
     --fuzz) packages+=(clang libclang-rt-14-dev) ;;

@@ -58,6 +58,7 @@ void check_outputs_are_written(const RunCliOptions& o) {
         refuse("--vcd", o.vcd,
                std::string("traces the SystemC run, and a ") + (r.functional ? "--functional" : "--float") +
                    " run has none; drop " + (r.functional ? "--functional" : "--float"));
+    if (r.vcd_clock && o.vcd.empty()) throw InputError("--vcd-clock: adds a clock to the --vcd trace, and no --vcd was given");
     if (!o.dump_dir.empty() && r.float_only)
         refuse("--dump-dir", o.dump_dir, "dumps the fixed-point streams, and a --float run has none; drop --float");
     if (!o.confusion.empty() && r.synthetic)
@@ -183,7 +184,9 @@ void add_run_command(CLI::App& parent, CommandRun& run) {
     cmd->add_option("--report", o->report, "write the JSON report (docs/run-report.md) to this file");
     cmd->add_option("--dump-dir", o->dump_dir, "write every stream of the first --frames frames as hex dumps: DIR/<frame>/<index>_<stage>_<port>.hex "
                     "and DIR/manifest.json (docs/crosscheck.md)");
-    cmd->add_option("--vcd", o->vcd, "write FIFO occupancy and stage states as a VCD trace");
+    cmd->add_option("--vcd", o->vcd, "write FIFO occupancy and stage states as a VCD trace (docs/pipeline.md)");
+    cmd->add_flag("--vcd-clock", o->run.vcd_clock,
+                  "with --vcd: a clk variable too (two value changes a cycle: a far larger trace)");
     cmd->add_flag("!--no-fifo-search", o->run.fifo_search, "skip the search for each FIFO's smallest depth");
     cmd->add_option("--write-depths", o->write_depths,
                     "write FIFO depths that keep the SystemC run's throughput all at once as a hw config (base: "

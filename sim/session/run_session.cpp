@@ -162,7 +162,7 @@ std::vector<std::uint64_t> simulate_frames(const RunOptions& o, const graph::Gra
     report::RunSummary& s = result.summary;
     s.mode = "systemc";
     const std::vector<std::uint64_t> depths = systemc::resolve_depths(g);
-    if (o.vcd) result.vcd = std::make_unique<trace::VcdWriter>((std::uint64_t)(1e6 / g.clock_mhz + 0.5));
+    if (o.vcd) result.vcd = std::make_unique<trace::VcdWriter>(g.clock_mhz, o.vcd_clock);
     systemc::SimOptions so;
     so.frames = frames.size();
     so.clouds = &frames;

@@ -43,6 +43,7 @@ struct RunOptions {
     int threads = (int)std::max(1u, std::thread::hardware_concurrency());  // of the accuracy run
     bool capture_streams = false;  // keep every stream of the timed frames (RunResult::streams)
     bool vcd = false;              // trace FIFO occupancy and stage states (RunResult::vcd)
+    bool vcd_clock = false;        // with a clk variable: two value changes a cycle (trace/vcd_writer.hpp)
     bool fifo_search = true;       // search each FIFO's smallest depth (SystemC runs)
     bool size_depths = false;      // and depths that keep the throughput together (RunResult::sized_depths)
     std::uint64_t max_cycles = 0;  // stop the simulation there (0: automatic)

@@ -7,6 +7,7 @@
 
 #include <systemc>
 
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <string>
@@ -44,9 +45,18 @@ public:
     std::uint64_t max_occupancy() const { return max_occupancy_; }
     std::uint64_t words_written() const { return words_written_; }
     int words_per_token() const { return words_per_token_; }
+    // The trace's value at cycle n: the most words the FIFO held during cycle n, as
+    // max_occupancy counts them (a token written and read in one cycle shows for that
+    // cycle, where the occupancy at the cycle's end is 0), then from the next cycle on
+    // what it held at the end. trace_end(): that last step after the last cycle.
     void trace(trace::VcdWriter* vcd, int var) {
         vcd_ = vcd;
         vcd_var_ = var;
+        trace_cycle_ = now_cycles();
+        trace_peak_ = trace_last_ = occupancy_;
+    }
+    void trace_end() {
+        if (vcd_ && trace_last_ != trace_peak_) vcd_->change(trace_cycle_ + 1, vcd_var_, trace_last_);
     }
     // Keep a copy of the values of every token of the frames below `frames_kept` (frame f
     // appended to (*tap)[f]): for dumps and the classifier's scores.
@@ -61,7 +71,16 @@ private:
     void enqueue(std::uint32_t frame, kernels::Frame&& values);
     kernels::Frame spare();       // an empty buffer, recycled when one is
     void traced() {
-        if (vcd_) vcd_->change(now_cycles(), vcd_var_, occupancy_);
+        if (!vcd_) return;
+        const std::uint64_t t = now_cycles();
+        if (t != trace_cycle_) {  // a new cycle: the last one's end value from the cycle after it
+            if (trace_last_ != trace_peak_ && trace_cycle_ + 1 < t) vcd_->change(trace_cycle_ + 1, vcd_var_, trace_last_);
+            trace_cycle_ = t;
+            trace_peak_ = trace_last_;  // what the cycle started with
+        }
+        trace_peak_ = std::max(trace_peak_, occupancy_);
+        trace_last_ = occupancy_;
+        vcd_->change(t, vcd_var_, trace_peak_);
     }
     std::string name_;
     int words_per_token_;
@@ -81,6 +100,7 @@ private:
     sc_core::sc_event written_, read_;
     trace::VcdWriter* vcd_ = nullptr;
     int vcd_var_ = -1;
+    std::uint64_t trace_cycle_ = 0, trace_peak_ = 0, trace_last_ = 0;  // traced(): this cycle's peak, its last value
     std::vector<kernels::Frame>* tap_ = nullptr;
     std::uint64_t tap_frames_kept_ = 0;
 };

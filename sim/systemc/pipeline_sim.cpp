@@ -111,9 +111,19 @@ SimResult simulate(const graph::Graph& g, const std::vector<std::uint64_t>& dept
                                              &result.frames);
 
     if (opt.vcd) {
+        opt.vcd->comment("pipeline.fifos.*: a FIFO's occupancy in words, at each cycle the most it held during the "
+                         "cycle (a word written and read in one cycle shows; the run report's max_occupancy is the "
+                         "trace's maximum; depths and widths: the run report)");
+        opt.vcd->comment("the last timestamp is one cycle after the run's last cycle, with every variable's final value");
+        std::string states = "pipeline.stages.*: a stage's state from that cycle on, an enum:";
+        for (int s = 0; s <= (int)StageState::Done; ++s)
+            states += std::string(s ? "," : "") + " " + std::to_string(s) + " " + to_string((StageState)s);
+        opt.vcd->comment(states + " (GTKWave: Data Format, Translate Filter File docs/gtkwave/stage_states.txt)");
         for (std::size_t i = 0; i < fifos.size(); ++i)
-            fifos[i]->trace(opt.vcd, opt.vcd->add_var("fifos", g.channels[i].name, 32));
-        for (auto& m : modules) m->activity().trace(opt.vcd, opt.vcd->add_var("stages", m->activity().name(), 3));
+            fifos[i]->trace(opt.vcd, opt.vcd->add_var("fifos", g.channels[i].name, 32, fifos[i]->occupancy()));
+        for (auto& m : modules)
+            m->activity().trace(opt.vcd, opt.vcd->add_var("stages", m->activity().name(), 3,
+                                                          (std::uint64_t)m->activity().state()));
     }
 
     if (opt.max_cycles) sc_core::sc_start(cycles(opt.max_cycles), sc_core::SC_EXIT_ON_STARVATION);
@@ -156,6 +166,10 @@ SimResult simulate(const graph::Graph& g, const std::vector<std::uint64_t>& dept
     }
     // Close the accounting at the end of time so the four states sum to end_cycle.
     for (auto& m : modules) m->activity().set(m->activity().state(), m->activity().waiting_on());
+    if (opt.vcd) {  // one cycle past the last, where every FIFO shows what it holds at the end
+        for (auto& f : fifos) f->trace_end();
+        opt.vcd->end(result.end_cycle + 1);
+    }
 
     for (std::size_t i = 0; i < modules.size(); ++i) {
         auto& m = *modules[i];

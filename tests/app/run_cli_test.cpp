@@ -64,7 +64,7 @@ TEST_CASE("run on synthetic clouds: report keys, dumps, VCD, and --functional's 
 
     // VCD: a header GTKWave reads, with FIFO and stage variables and value changes.
     const std::string v = testsupport::slurp(vcd);
-    CHECK_THAT(v, Contains("$timescale 10000 ps $end") && Contains("$enddefinitions $end"));
+    CHECK_THAT(v, Contains("$timescale 10 ns $end") && Contains("$enddefinitions $end"));
     CHECK_THAT(v, Contains("s1_group") && Contains("#0"));
 
     // --functional: the same predictions and scores, no FIFOs.
