@@ -137,7 +137,8 @@ Evaluation evaluate(const graph::Graph& g, const graph::ModelSpec& model, const 
         sum2f = sum2;
         maxe = sum2;
         count.assign(mvaus.size(), 0);
-        for (std::size_t i = 0; i < std::min(n, o.compare_frames); ++i) {
+        e.compared_frames = std::min(n, o.compare_frames);
+        for (std::size_t i = 0; i < e.compared_frames; ++i) {
             std::vector<kernels::Frame> streams;
             const auto fr = pipe.run_frame(frames[i], &streams);
             const auto given = to_reference(fr.grouping);

@@ -46,6 +46,7 @@ struct Evaluation {
     double agreement = 0;       // fraction of clouds where fixed and float agree on top-1
     double max_logit_diff = 0;  // largest |fixed score - float logit| over all clouds
     std::vector<LayerError> layers;
+    std::size_t compared_frames = 0;  // the first frames `layers` is over
     std::uint64_t input_overflows = 0;  // coordinates saturated or wrapped by the point format
     double seconds = 0;
 };

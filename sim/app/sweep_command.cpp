@@ -9,6 +9,7 @@
 #include "dse/parameter_space.hpp"
 #include "dse/sweep.hpp"
 #include "report/sweep_report.hpp"
+#include "report/text_layout.hpp"
 #include "resources/resources.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -86,7 +87,7 @@ int run_sweep_command(const SweepOptions& o) {
             << rows.size() << " evaluated, " << ok << " valid, " << rows.size() - ok << " invalid, " << fit
             << " fit " << setup.device.name << "\n";
     if (best)
-        summary << "fastest that fits: config " << best->config << ", " << sps(*best) << " samples/s"
+        summary << "fastest that fits: config " << best->config << ", " << report::rate_text(sps(*best)) << " samples/s"
                 << (o.timed ? " (timed)" : "") << " (" << best->cycles_per_frame << " cycles/frame analytic, bottleneck "
                 << best->bottleneck
                 << "), " << resources::count_text(best->res.lut) << " LUT, "

@@ -1,10 +1,12 @@
 #include "report/accuracy_report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <iomanip>
 #include <sstream>
 
 #include "report/svg_plot.hpp"
+#include "report/text_layout.hpp"
 
 namespace hls4pc::report {
 
@@ -53,6 +55,33 @@ json layer_errors_json(const accuracy::Evaluation& e) {
     return j;
 }
 
+void print_per_class(std::ostream& o, const accuracy::ClassificationMetrics& m) {
+    std::vector<const accuracy::ClassAccuracy*> shown;
+    std::size_t name_w = 5;
+    for (const auto& c : m.per_class)
+        if (c.total) shown.push_back(&c), name_w = std::max(name_w, std::min<std::size_t>(c.name.size(), 20));
+    if (shown.empty()) return;
+    // As many columns of "name correct/total pct" as 100 columns hold, filled down.
+    const std::size_t cell = name_w + 17, cols = std::max<std::size_t>(1, (kTextWidth - 2) / cell);
+    const std::size_t rows = (shown.size() + cols - 1) / cols;
+    o << "  per class (fixed point, correct/total; " << shown.size() << " of " << m.per_class.size()
+      << " classes have clouds)\n";
+    for (std::size_t r = 0; r < rows; ++r) {
+        std::string line = "  ";
+        for (std::size_t c = 0; c < cols && c * rows + r < shown.size(); ++c) {
+            const auto& a = *shown[c * rows + r];
+            const std::string name = a.name.empty() ? "class " + std::to_string(&a - m.per_class.data()) : a.name;
+            char b[96];
+            std::snprintf(b, sizeof b, "%-*.*s %5s %7s   ", (int)name_w, (int)name_w, name.c_str(),
+                          (std::to_string(a.correct) + "/" + std::to_string(a.total)).c_str(),
+                          pct((double)a.correct / (double)a.total).c_str());
+            line += b;
+        }
+        while (!line.empty() && line.back() == ' ') line.pop_back();
+        o << line << "\n";
+    }
+}
+
 void print_accuracy(std::ostream& o, const accuracy::Evaluation& e) {
     const auto& m = e.fixed_metrics;
     o << "accuracy (" << e.fixed.size() << " clouds, fixed point"
@@ -72,9 +101,11 @@ void print_accuracy(std::ostream& o, const accuracy::Evaluation& e) {
           << e.max_logit_diff << "\n";
     }
     if (e.input_overflows) o << "  input coordinates saturated by the point format: " << e.input_overflows << "\n";
+    if (m.samples) print_per_class(o, m);
     if (!e.layers.empty()) {
         o << "\n  " << std::left << std::setw(18) << "layer" << std::right << std::setw(12) << "rms error"
-          << std::setw(12) << "max error" << std::setw(12) << "rms float" << "   (fixed - float, first frames)\n";
+          << std::setw(12) << "max error" << std::setw(12) << "rms float" << "   (fixed - float, the first "
+          << e.compared_frames << (e.compared_frames == 1 ? " frame)\n" : " frames)\n");
         for (const auto& l : e.layers)
             o << "  " << std::left << std::setw(18) << l.name << std::right << std::setprecision(5) << std::setw(12)
               << l.rms_error << std::setw(12) << l.max_error << std::setw(12) << l.rms_float << "\n";

@@ -17,6 +17,8 @@ namespace hls4pc::report {
 nlohmann::json accuracy_json(const accuracy::Evaluation& e);
 nlohmann::json layer_errors_json(const accuracy::Evaluation& e);
 void print_accuracy(std::ostream& out, const accuracy::Evaluation& e);
+// Each class that has clouds: correct/total and its accuracy, in as many columns as fit.
+void print_per_class(std::ostream& out, const accuracy::ClassificationMetrics& m);
 
 struct SweepRow {
     std::string precision;  // "W/A"

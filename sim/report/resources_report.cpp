@@ -3,6 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
+#include <sstream>
+
+#include "report/text_layout.hpp"
 
 namespace hls4pc::report {
 
@@ -100,11 +103,14 @@ json resources_json(const ResourceReport& r) {
 void print_resources(std::ostream& o, const ResourceReport& r, bool per_stage) {
     const auto& e = r.estimate;
     const auto cap = e.device.capacity();
+    // The mark sits right of the estimate's use, before the band and the paper's column, so
+    // that it reads as the estimate's.
     auto mark = [&](double f) { return f > 1 ? " OVER" : f > e.safe_fraction ? " >" + pct(e.safe_fraction) : ""; };
-    o << "resources on " << e.device.name << " (" << e.device.part << "), model " << e.model_file
-      << " (estimates; the band is the model's measured-vs-model spread, docs/resources.md)\n";
+    o << wrap("model " + e.model_file + " (estimates; the band is the model's measured-vs-model spread, "
+              "docs/resources.md)", "resources on " + e.device.name + " (" + e.device.part + "), ", "  ");
     o << "  " << std::left << std::setw(8) << "" << std::right << std::setw(10) << "estimate" << std::setw(19)
-      << "band" << std::setw(10) << "device" << std::setw(9) << "use" << std::setw(16) << "use (band)";
+      << "band" << std::setw(10) << "device" << std::setw(9) << "use" << std::setw(7) << "" << std::setw(16)
+      << "use (band)";
     if (!r.published.empty()) o << std::setw(10) << "paper";
     o << "\n";
     const struct {
@@ -122,28 +128,35 @@ void print_resources(std::ostream& o, const ResourceReport& r, bool per_stage) {
             return k((double)n);
         };
         const double f = e.utilisation[row.field];
-        o << "  " << std::left << std::setw(8) << row.name << std::right << std::setw(10) << count(e.total[row.field])
-          << std::setw(19) << (count(e.total_low[row.field]) + " - " + count(e.total_high[row.field])) << std::setw(10)
-          << count(cap[row.field]) << std::setw(9) << pct(f) << std::setw(16)
-          << (pct(e.utilisation_low[row.field]) + "-" + pct(e.utilisation_high[row.field]));
+        std::ostringstream line;  // trailing blanks (an empty paper cell) trimmed below
+        line << "  " << std::left << std::setw(8) << row.name << std::right << std::setw(10) << count(e.total[row.field])
+             << std::setw(19) << (count(e.total_low[row.field]) + " - " + count(e.total_high[row.field])) << std::setw(10)
+             << count(cap[row.field]) << std::setw(9) << pct(f) << std::left << std::setw(7) << mark(f) << std::right
+             << std::setw(16) << (pct(e.utilisation_low[row.field]) + "-" + pct(e.utilisation_high[row.field]));
         if (!r.published.empty()) {
             auto it = row.paper ? r.published.find(row.paper) : r.published.end();
-            o << std::setw(10) << (it != r.published.end() ? k((double)whole(it->second)) : "");
+            line << std::setw(10) << (it != r.published.end() ? k((double)whole(it->second)) : "");
         }
-        o << mark(f) << "\n";
+        std::string text = line.str();
+        text.erase(text.find_last_not_of(' ') + 1);
+        o << text << "\n";
     }
-    o << "  fits the device: " << e.fits << ", within " << pct(e.safe_fraction) << ": " << e.fits_safe
-      << " (band included: yes = its high end fits, no = even its low end does not, maybe = it straddles)\n";
+    o << wrap("fits the device: " + std::string(e.fits) + ", within " + pct(e.safe_fraction) + ": " +
+                  std::string(e.fits_safe) +
+                  " (band included: yes = its high end fits, no = even its low end does not, maybe = it straddles)",
+              "  ", "    ");
     if (e.over) o << "  does NOT fit: over 100% of the device in " << e.over_resources.size() << " resource(s)\n";
-    o << "  (stages " << k(e.stages_total.lut) << " LUT / " << k(e.stages_total.bram18) << " BRAM18, FIFOs "
-      << k(e.fifos_total.lut) << " LUT / " << k(e.fifos_total.bram18) << " BRAM18, shell " << k(e.shell.lut)
-      << " LUT; FF is the least certain figure, docs/resources.md)\n";
+    o << wrap("(stages " + k(e.stages_total.lut) + " LUT / " + k(e.stages_total.bram18) + " BRAM18, FIFOs " +
+                  k(e.fifos_total.lut) + " LUT / " + k(e.fifos_total.bram18) + " BRAM18, shell " + k(e.shell.lut) +
+                  " LUT; FF is the least certain figure, docs/resources.md)",
+              "  ", "   ");
     const auto& rl = r.roofline;
-    o << "  roofline: at most " << std::fixed << std::setprecision(1) << rl.samples_per_second
-      << " samples/s on this device for this model (bound: " << rl.binding
-      << (rl.binding_resource.empty() ? "" : ", " + rl.binding_resource) << "); this folding reaches "
-      << pct(rl.samples_per_second > 0 ? r.samples_per_second / rl.samples_per_second : 0) << std::defaultfloat << "\n";
-    if (!rl.detail.empty()) o << "  " << rl.detail << "\n";
+    o << wrap("at most " + rate_text(rl.samples_per_second) + " samples/s on this device for this model (bound: " +
+                  rl.binding + (rl.binding_resource.empty() ? "" : ", " + rl.binding_resource) +
+                  "); this folding reaches " +
+                  pct(rl.samples_per_second > 0 ? r.samples_per_second / rl.samples_per_second : 0),
+              "  roofline: ", "    ");
+    if (!rl.detail.empty()) o << wrap(rl.detail, "  ", "    ");
     if (per_stage) {
         o << "\n  " << std::left << std::setw(24) << "stage" << std::right << std::setw(9) << "LUT" << std::setw(9)
           << "FF" << std::setw(8) << "BRAM18" << std::setw(8) << "LUTRAM" << std::setw(6) << "DSP" << "\n";

@@ -1,5 +1,7 @@
 #include "report/run_report.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iomanip>
 #include <sstream>
@@ -7,6 +9,7 @@
 #include "report/accuracy_report.hpp"
 #include "report/library_compat_report.hpp"
 #include "report/schedule_report.hpp"
+#include "report/text_layout.hpp"
 #include "timing/latency_model.hpp"
 
 namespace hls4pc::report {
@@ -80,7 +83,7 @@ json estimate_json(const timing::Estimate& e, const graph::Graph& g) {
                        {"latency_cycles", e.latency_cycles},
                        {"bottleneck", e.bottleneck},
                        {"gops", e.gops()},
-                       {"macs_per_frame", e.macs_per_frame},
+                       {"macs_per_frame", count_json(e.macs_per_frame)},
                        {"schedule", schedule_summary(e, g)},
                        {"cycles_per_frame_ideal", e.cycles_per_frame_ideal},
                        {"samples_per_second_ideal", e.samples_per_second_ideal()},
@@ -96,7 +99,7 @@ json estimate_json(const timing::Estimate& e, const graph::Graph& g) {
                                {"pipeline_depth", g.stages[i].latency.depth},
                                {"first_out_cycle", s.first_out},
                                {"last_out_cycle", s.last_out},
-                               {"macs_per_frame", s.macs_per_frame},
+                               {"macs_per_frame", count_json(s.macs_per_frame)},
                                {"schedule", graph::schedule_name(s.schedule)},
                                {"hls_tool", graph::tool_name(g.stages[i].latency.tool)},
                                {"cycles_ideal", s.cycles_ideal},
@@ -107,17 +110,32 @@ json estimate_json(const timing::Estimate& e, const graph::Graph& g) {
     return j;
 }
 
+namespace {
+// The hw config's published figure `key` (the paper preset's) as the paper gives it: 990, 648.
+std::string published_text(const graph::Graph& g, const char* key) {
+    const auto it = g.published.find(key);
+    if (it == g.published.end()) return "";
+    return it->second == std::floor(it->second) ? fmt("%.0f", it->second) : rate_text(it->second);
+}
+}  // namespace
+
 void print_estimate(std::ostream& o, const timing::Estimate& e, const graph::Graph& g) {
     o << "model " << g.model_name << " on " << g.hw_name << " at " << g.clock_mhz << " MHz (estimate, no simulation)\n";
     o << "  schedule      " << schedule_summary(e, g) << "\n";
     o << "  cycles/frame  " << e.cycles_per_frame << "   (bottleneck " << e.bottleneck << "; ideal "
       << e.cycles_per_frame_ideal << ", " << e.bottleneck_ideal << ")\n";
-    o << "  samples/s     " << fmt("%.1f", e.samples_per_second()) << "   (ideal " << fmt("%.1f", e.samples_per_second_ideal())
-      << ")\n";
+    const std::string paper_sps = published_text(g, "samples_per_second"), paper_gops = published_text(g, "gops");
+    o << "  samples/s     " << rate_text(e.samples_per_second()) << "   (ideal " << rate_text(e.samples_per_second_ideal())
+      << ")" << (paper_sps.empty() ? "" : "   paper: " + paper_sps) << "\n";
     o << "  latency       " << e.latency_cycles << " cycles (" << fmt("%.3f", e.latency_cycles / g.clock_mhz / 1e3)
       << " ms)\n";
-    o << "  GOPS          " << fmt("%.1f", e.gops()) << "   (" << fmt("%.2f", e.macs_per_frame / 1e6)
-      << " M MAC/frame, one op a MAC)\n\n";
+    o << "  GOPS          " << rate_text(e.gops()) << "   (" << fmt("%.2f", e.macs_per_frame / 1e6)
+      << " M MAC/frame, one op a MAC)" << (paper_gops.empty() ? "" : "   paper: " + paper_gops) << "\n";
+    if (!paper_sps.empty() || !paper_gops.empty())
+        o << wrap("paper: the figures the HLS4PC paper published, from the hw config's `published` block; "
+                  "compared against, never fitted into the models (docs/paper-comparison.md)",
+                  "  ", "  ");
+    o << "\n";
     o << std::left << std::setw(24) << "stage" << std::setw(13) << "kind" << std::setw(11) << "schedule" << std::right
       << std::setw(12) << "cycles/frame" << std::setw(12) << "ideal" << std::setw(8) << "x ideal" << std::setw(8)
       << "load" << "\n";
@@ -130,7 +148,7 @@ void print_estimate(std::ostream& o, const timing::Estimate& e, const graph::Gra
     }
     print_schedule_causes(o, e);
     for (const auto& s : e.stages)
-        for (const auto& n : s.notes) o << "note: " << s.name << ": " << n << "\n";
+        for (const auto& n : s.notes) o << wrap(n, "note: " + s.name + ": ", "      ");
 }
 
 json run_report_json(const RunSummary& s) {
@@ -147,12 +165,12 @@ json run_report_json(const RunSummary& s) {
     j["clock_mhz"] = g.clock_mhz;
     j["wall_seconds"] = s.wall_seconds;
     j["throughput"] = {{"source", s.sim && !t.from_estimate ? "systemc" : "estimate"},
-                       {"cycles_per_frame", t.cycles_per_frame},
+                       {"cycles_per_frame", count_json(t.cycles_per_frame)},
                        {"samples_per_second", sps},
-                       {"latency_cycles", t.latency},
+                       {"latency_cycles", count_json(t.latency)},
                        {"bottleneck", t.bottleneck},
                        {"gops", g.macs_per_frame() * sps / 1e9},
-                       {"macs_per_frame", g.macs_per_frame()},
+                       {"macs_per_frame", count_json(g.macs_per_frame())},
                        {"estimate_cycles_per_frame", s.estimate.cycles_per_frame},
                        {"frames_simulated", s.sim ? s.sim->frames.size() : 0},
                        {"schedule", schedule_summary(s.estimate, g)},
@@ -232,7 +250,7 @@ json run_report_json(const RunSummary& s) {
         if (const auto* mv = std::get_if<kernels::MvauConfig>(&node.config)) {
             st["pe"] = mv->pe;
             st["simd"] = mv->simd;
-            st["macs_per_frame"] = node.macs_per_frame;
+            st["macs_per_frame"] = count_json(node.macs_per_frame);
         }
         if (s.sim) {
             const auto& ss = s.sim->stages[i];
@@ -257,84 +275,143 @@ json run_report_json(const RunSummary& s) {
     return j;
 }
 
+namespace {
+
+// A count of cycles: whole as it is; a mean over frame intervals to 0.1.
+std::string cycles_text(double v) { return v == std::floor(v) ? fmt("%.0f", v) : fmt("%.1f", v); }
+
+// "17 guitar": the class index and, when the data names classes, its name ("-": a class of
+// the model the data does not name).
+std::string class_text(const RunSummary& s, std::int64_t c) {
+    std::string t = std::to_string(c);
+    if (s.class_names.empty()) return t;
+    const bool named = c >= 0 && (std::size_t)c < s.class_names.size() && !s.class_names[(std::size_t)c].empty();
+    t += " " + (named ? s.class_names[(std::size_t)c] : std::string("-"));
+    return t.size() > 20 ? t.substr(0, 20) : t;
+}
+
+void print_frames(std::ostream& o, const RunSummary& s) {
+    constexpr std::size_t kShown = 20;
+    const std::size_t n = frame_count(s);
+    std::size_t correct = 0, labelled = std::min(n, s.labels.size());
+    // Misclassified frames first (they are what a reader looks for), each group in index order.
+    std::vector<std::size_t> order, right;
+    for (std::size_t f = 0; f < n; ++f) {
+        const bool ok = f < s.labels.size() && s.labels[f] == predicted_of(s, f);
+        correct += ok;
+        (f < s.labels.size() && !ok ? order : right).push_back(f);
+    }
+    const std::size_t wrong = order.size();
+    order.insert(order.end(), right.begin(), right.end());
+    o << "frames";
+    if (labelled) o << " (" << wrong << " misclassified" << (wrong ? ", listed first" : "") << ")";
+    o << "\n";
+    // Each row padded to its columns, then trimmed: a functional run has no cycles column.
+    auto row = [&](const std::string& frame, const std::string& predicted, const std::string& label,
+                   const std::string& cycles) {
+        std::ostringstream l;
+        l << "  " << std::left << std::setw(7) << frame << std::setw(22) << predicted << std::setw(24) << label
+          << std::right << std::setw(12) << cycles;
+        std::string t = l.str();
+        o << t.erase(t.find_last_not_of(' ') + 1) << "\n";
+    };
+    row("frame", "predicted", "label", s.sim ? "cycles" : "");
+    for (std::size_t i = 0; i < n && i < kShown; ++i) {
+        const std::size_t f = order[i];
+        const bool known = f < s.labels.size();
+        const bool miss = i < wrong;
+        row(std::to_string(f), class_text(s, predicted_of(s, f)),
+            known ? class_text(s, s.labels[f]) + (miss ? " x" : "") : "-",
+            s.sim ? std::to_string(s.sim->frames[f].last_out - s.sim->frames[f].first_in) : "");
+    }
+    if (n > kShown) o << "  ... " << n - kShown << " more in the JSON report\n";
+    if (labelled) o << "  accuracy " << correct << "/" << labelled << " (x: misclassified)\n";
+    o << "\n";
+}
+
+void print_stage_table(std::ostream& o, const RunSummary& s) {
+    const graph::Graph& g = *s.graph;
+    const std::uint64_t total = s.sim->end_cycle;
+    std::size_t name_w = 6, kind_w = 5;
+    for (const auto& st : s.sim->stages)
+        name_w = std::max(name_w, st.name.size() + 1), kind_w = std::max(kind_w, st.kind.size() + 1);
+    // 66 columns of figures: the names get the rest of the 100.
+    name_w = std::min(name_w, kTextWidth - 66 - kind_w);
+    o << std::left << std::setw((int)name_w) << "stage" << std::setw((int)kind_w) << "kind" << std::right
+      << std::setw(9) << "model/frm" << std::setw(9) << "ideal" << std::setw(7) << "busy" << std::setw(9)
+      << "stall in" << std::setw(10) << "stall out" << std::setw(7) << "idle" << std::setw(5) << "II"
+      << std::setw(10) << "overflows" << "\n";
+    for (std::size_t i = 0; i < g.stages.size(); ++i) {
+        const auto& st = s.sim->stages[i];
+        o << std::left << std::setw((int)name_w) << st.name.substr(0, name_w - 1) << std::setw((int)kind_w) << st.kind
+          << std::right << std::setw(9) << st.schedule_cycles << std::setw(9) << s.estimate.stages[i].cycles_ideal
+          << std::setw(7) << pct(st.busy, total) << std::setw(9) << pct(st.stall_in, total) << std::setw(10)
+          << pct(st.stall_out, total) << std::setw(7) << pct(st.idle, total) << std::setw(5)
+          << ii_text(g.stages[i].latency) << std::setw(10) << st.counters.total_overflows() << "\n";
+    }
+    o << wrap("model/frm: the stage's cycles a frame by its latency model; busy, stalls and idle: shares of the "
+              "run's " + std::to_string(total) + " cycles.", "  ", "  ");
+    std::size_t fifo_w = 6;
+    for (const auto& f : s.sim->fifos) fifo_w = std::max(fifo_w, f.name.size() + 1);
+    fifo_w = std::min<std::size_t>(fifo_w, kTextWidth - 35);
+    o << "\n" << std::left << std::setw((int)fifo_w) << "fifo" << std::right << std::setw(7) << "bits" << std::setw(9)
+      << "depth" << std::setw(9) << "max occ" << std::setw(10) << "min depth" << "\n";
+    for (const auto& f : s.sim->fifos)
+        o << std::left << std::setw((int)fifo_w) << f.name.substr(0, fifo_w - 1) << std::right << std::setw(7)
+          << f.width_bits << std::setw(9) << (std::to_string(f.depth) + (f.depth_auto ? "*" : "")) << std::setw(9)
+          << f.max_occupancy << std::setw(10) << (f.min_depth >= 0 ? std::to_string(f.min_depth) : "-") << "\n";
+    o << wrap("depths in words; * = auto. " + s.fifo_sizing, "  ", "  ");
+}
+
+}  // namespace
+
 void print_run_report(std::ostream& o, const RunSummary& s) {
     const graph::Graph& g = *s.graph;
     const Throughput t = throughput_of(s);
     const double sps = t.cycles_per_frame > 0 ? g.clock_mhz * 1e6 / t.cycles_per_frame : 0;
     o << "model " << g.model_name << " on " << g.hw_name << " at " << g.clock_mhz << " MHz, " << s.mode << " run\n";
-    o << "  weights: " << g.weights_source << "\n  data:    " << s.data_source << "\n\n";
+    o << wrap(g.weights_source, "  weights: ", "           ") << wrap(s.data_source, "  data:    ", "           ")
+      << "\n";
     if (s.evaluation) print_accuracy(o, *s.evaluation);
     if (s.sim) {
         o << "throughput (SystemC, " << s.sim->frames.size()
           << (s.sim->frames.size() == 1 ? " frame)\n" : " frames back to back)\n");
     } else {
-        o << "throughput (estimate: --functional runs no timing)\n";
+        o << "throughput (estimate: "
+          << (s.no_systemc_reason.empty() ? std::string("--functional runs no timing") : s.no_systemc_reason) << ")\n";
     }
     o << "  schedule      " << schedule_summary(s.estimate, g) << "\n";
+    const std::string ideal = std::to_string(s.estimate.cycles_per_frame_ideal);
     if (t.from_estimate)
-        o << "  cycles/frame  " << fmt("%.0f", t.cycles_per_frame) << "   (estimate: 1 frame gives only the latency; "
-          << "--frames >= 2 measures it; ideal " << s.estimate.cycles_per_frame_ideal << ")\n";
+        o << "  cycles/frame  " << cycles_text(t.cycles_per_frame) << "   (estimate: 1 frame gives only the latency; "
+          << "ideal " << ideal << ")\n                (--frames >= 2 measures it)\n";
     else
-        o << "  cycles/frame  " << fmt("%.0f", t.cycles_per_frame) << "   (estimate " << s.estimate.cycles_per_frame
-          << "; bottleneck " << t.bottleneck << "; ideal " << s.estimate.cycles_per_frame_ideal << ")\n";
-    o << "  samples/s     " << fmt("%.1f", sps) << "   (ideal " << fmt("%.1f", s.estimate.samples_per_second_ideal())
+        o << wrap(std::string(t.cycles_per_frame != std::floor(t.cycles_per_frame) ? "(a mean over frame intervals; "
+                                                                                   : "(") +
+                      "estimate " + std::to_string(s.estimate.cycles_per_frame) + "; bottleneck " + t.bottleneck +
+                      "; ideal " + ideal + ")",
+                  "  cycles/frame  " + cycles_text(t.cycles_per_frame) + "   ", "                ");
+    o << "  samples/s     " << rate_text(sps) << "   (ideal " << rate_text(s.estimate.samples_per_second_ideal())
       << ")\n";
-    o << "  latency       " << fmt("%.0f", t.latency) << " cycles, first input word to last output word\n";
-    o << "  GOPS          " << fmt("%.1f", g.macs_per_frame() * sps / 1e9) << "   ("
+    o << "  latency       " << cycles_text(t.latency) << " cycles, first input word to last output word\n";
+    o << "  GOPS          " << rate_text(g.macs_per_frame() * sps / 1e9) << "   ("
       << fmt("%.2f", g.macs_per_frame() / 1e6) << " M MAC/frame, one op a MAC as the paper counts)\n\n";
 
-    const std::size_t n = frame_count(s);
-    std::size_t correct = 0;
-    o << "frames\n  " << std::left << std::setw(7) << "frame" << std::setw(10) << "predicted" << std::setw(7)
-      << "label" << std::right;
-    if (s.sim) o << std::setw(12) << "cycles";
-    o << "\n";
-    for (std::size_t f = 0; f < n; ++f) {
-        const bool known = f < s.labels.size();
-        correct += known && s.labels[f] == predicted_of(s, f);
-        if (f >= 20) continue;
-        o << "  " << std::left << std::setw(7) << f << std::setw(10) << predicted_of(s, f) << std::setw(7)
-          << (known ? std::to_string(s.labels[f]) : "-") << std::right;
-        if (s.sim) o << std::setw(12) << (s.sim->frames[f].last_out - s.sim->frames[f].first_in);
-        o << "\n";
-    }
-    if (n > 20) o << "  ... " << n - 20 << " more in the JSON report\n";
-    if (!s.labels.empty())
-        o << "  accuracy " << correct << "/" << std::min(n, s.labels.size()) << "\n";
-    o << "\n";
-
-    if (s.sim) {
-        const std::uint64_t total = s.sim->end_cycle;
-        o << std::left << std::setw(24) << "stage" << std::setw(13) << "kind" << std::right << std::setw(12)
-          << "model/frame" << std::setw(12) << "ideal" << std::setw(8) << "busy" << std::setw(9) << "stall in" << std::setw(10) << "stall out"
-          << std::setw(8) << "idle" << std::setw(6) << "II" << std::setw(11) << "overflows" << "\n";
-        for (std::size_t i = 0; i < g.stages.size(); ++i) {
-            const auto& st = s.sim->stages[i];
-            o << std::left << std::setw(24) << st.name << std::setw(13) << st.kind << std::right << std::setw(12)
-              << st.schedule_cycles << std::setw(12) << s.estimate.stages[i].cycles_ideal << std::setw(8)
-              << pct(st.busy, total) << std::setw(9) << pct(st.stall_in, total)
-              << std::setw(10) << pct(st.stall_out, total) << std::setw(8) << pct(st.idle, total) << std::setw(6)
-              << ii_text(g.stages[i].latency) << std::setw(11) << st.counters.total_overflows() << "\n";
-        }
-        o << "\n" << std::left << std::setw(44) << "fifo" << std::right << std::setw(7) << "bits" << std::setw(9)
-          << "depth" << std::setw(9) << "max occ" << std::setw(10) << "min depth" << "\n";
-        for (const auto& f : s.sim->fifos)
-            o << std::left << std::setw(44) << f.name << std::right << std::setw(7) << f.width_bits << std::setw(9)
-              << (std::to_string(f.depth) + (f.depth_auto ? "*" : "")) << std::setw(9) << f.max_occupancy
-              << std::setw(10) << (f.min_depth >= 0 ? std::to_string(f.min_depth) : "-") << "\n";
-        o << "  depths in words; * = auto. " << s.fifo_sizing << "\n";
-    }
+    print_frames(o, s);
+    if (s.sim) print_stage_table(o, s);
     print_schedule_causes(o, s.estimate);
     std::uint64_t hz = 0;
     for (std::size_t i = 0; i < g.stages.size(); ++i)
-        for (const auto& n2 : s.estimate.stages[i].notes) o << "note: " << g.stages[i].name << ": " << n2 << "\n";
+        for (const auto& n2 : s.estimate.stages[i].notes) o << wrap(n2, "note: " + g.stages[i].name + ": ", "      ");
     if (s.sim)
         for (const auto& f : s.sim->frames) hz += f.hazards;
     else
         for (const auto& fr : s.functional)
             for (const auto& c : fr.counters)
                 for (const auto& [k, v] : c.hazards) hz += v;
-    if (hz) o << "warning: " << hz << " kNN neighbour slots had no point nearer than INF (hardware hazard)\n";
+    if (hz)
+        o << wrap(std::to_string(hz) + " kNN neighbour slots had no point nearer than INF (hardware hazard)",
+                  "warning: ", "         ");
 }
 
 }  // namespace hls4pc::report

@@ -29,6 +29,9 @@ struct RunSummary {
     double wall_seconds = 0;
     const accuracy::Evaluation* evaluation = nullptr;  // accuracy runs (a data set)
     bool timing = true;  // false: --float, no fixed-point pipeline at all
+    std::vector<std::string> class_names;  // of the labels, when the data names them
+    // Why a run without SystemC has no timing of its own ("" : --functional's reason).
+    std::string no_systemc_reason;
 };
 
 nlohmann::json run_report_json(const RunSummary& s);

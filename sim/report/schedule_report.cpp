@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <map>
 
+#include "report/text_layout.hpp"
+
 namespace hls4pc::report {
 
 using nlohmann::json;
@@ -84,9 +86,9 @@ void print_schedule_causes(std::ostream& o, const timing::Estimate& e, std::size
     for (std::size_t i = 0; i < v.size() && i < top; ++i) {
         char r[32];
         std::snprintf(r, sizeof r, "%.1fx", v[i]->ratio());
-        o << "  " << v[i]->name << ": " << fmt_cycles(v[i]->cycles_per_frame) << " cycles "
-          << graph::schedule_name(v[i]->schedule) << " vs " << fmt_cycles(v[i]->cycles_ideal) << " ideal (" << r
-          << "): " << schedule_cause(*v[i]) << "\n";
+        o << wrap(fmt_cycles(v[i]->cycles_per_frame) + " cycles " + graph::schedule_name(v[i]->schedule) + " vs " +
+                      fmt_cycles(v[i]->cycles_ideal) + " ideal (" + r + "): " + schedule_cause(*v[i]),
+                  "  " + v[i]->name + ": ", "      ");
     }
 }
 

@@ -9,6 +9,7 @@
 
 #include "report/resources_report.hpp"
 #include "report/svg_plot.hpp"
+#include "report/text_layout.hpp"
 #include "util/error.hpp"
 
 namespace hls4pc::report {
@@ -123,7 +124,7 @@ nlohmann::json sweep_json(const dse::ParameterSpace& space, std::size_t configs,
             o["fits_safe"] = r.fits_safe;
         }
         if (r.timed)
-            o["timed"] = {{"cycles_per_frame", r.timed_cycles_per_frame},
+            o["timed"] = {{"cycles_per_frame", count_json(r.timed_cycles_per_frame)},  // a mean: whole or not
                           {"samples_per_second", r.timed_samples_per_second},
                           {"latency_cycles", r.timed_latency_cycles}};
         out.push_back(std::move(o));

@@ -260,6 +260,7 @@ RunResult run_session(RunOptions o) {
     s.estimate = timing::estimate(g);
     s.data_source = data_description(o, d);
     s.labels.assign(d.labels.begin(), d.labels.end());
+    s.class_names = d.class_names;
 
     // Accuracy: every cloud through the functional path, the float reference beside it.
     const bool accuracy_run = !o.data.empty();

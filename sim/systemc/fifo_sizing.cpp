@@ -9,9 +9,10 @@ namespace hls4pc::systemc {
 
 namespace {
 
+// Cycles a frame: whole (one interval, or equal ones) without a ".0"; a mean to 0.1.
 std::string cycles_text(double cycles) {
     char buf[48];
-    std::snprintf(buf, sizeof buf, "%.1f", cycles);
+    std::snprintf(buf, sizeof buf, cycles == (double)(std::uint64_t)cycles ? "%.0f" : "%.1f", cycles);
     return buf;
 }
 

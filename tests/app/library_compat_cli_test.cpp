@@ -40,15 +40,24 @@ std::string model_with(const testsupport::ScratchDir& dir, const std::string& fr
     return path;
 }
 
-// `estimate` succeeds and names `stage` as inexpressible with `why` on its line.
+// `estimate` succeeds and names `stage` as inexpressible with `why` in its entry: its line
+// and the indented lines it wraps onto at 100 columns, joined by spaces.
 void reported(const std::string& args, const std::string& stage, const std::string& why) {
     const auto r = run_cli("estimate " + args);
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
-    const auto at = r.out.find("\n  " + stage + " ");
+    auto at = r.out.find("\n  " + stage + " ");
     REQUIRE(at != std::string::npos);
-    const std::string line = r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1);
-    CHECK_THAT(line, Contains("inexpressible") && Contains(why));
+    auto line_at = [&](std::size_t from) { return r.out.substr(from, r.out.find('\n', from) - from); };
+    std::string entry = line_at(at + 1);
+    for (at = r.out.find('\n', at + 1) + 1; at < r.out.size() && r.out.compare(at, 4, "    ") == 0;
+         at = r.out.find('\n', at) + 1) {
+        const std::string next = line_at(at);
+        CHECK(next.size() <= 100);
+        entry += " " + next.substr(next.find_first_not_of(' '));
+    }
+    CHECK(entry.rfind("  " + stage, 0) == 0);
+    CHECK_THAT(entry, Contains("inexpressible") && Contains(why));
 }
 
 }  // namespace
