@@ -113,7 +113,8 @@ int run_pipeline(RunCliOptions o) {
         if (!o.sweep_svg.empty())
             write_text_file(o.sweep_svg,
                             report::sweep_svg(sweep, r.evaluation->has_float ? r.evaluation->float_metrics.oa() : -1,
-                                              r.graph->model_name + ": accuracy against model size"));
+                                              r.graph->model_name + ": accuracy against model size",
+                                              r.evaluation->fixed.size()));
     }
     if (!o.report.empty()) {
         nlohmann::json j = report::run_report_json(s);

@@ -69,7 +69,7 @@ int run_sweep_command(const SweepOptions& o) {
         });
     if (!o.pareto_svg.empty())
         write_file_atomically(o.pareto_svg, [&](std::ostream& f) {
-            f << report::pareto_svg(report::pareto_points(rows), p.model.name + " on " + setup.device.name);
+            f << report::pareto_svg(report::pareto_points(rows, space.columns), p.model.name + " on " + setup.device.name);
         });
 
     std::size_t ok = 0, fit = 0;

@@ -125,20 +125,33 @@ std::string sweep_csv(const std::vector<SweepRow>& rows) {
     return o.str();
 }
 
-std::string sweep_svg(const std::vector<SweepRow>& rows, double float_oa, const std::string& title) {
+std::string sweep_svg(const std::vector<SweepRow>& given, double float_oa, const std::string& title, std::size_t clouds) {
+    // Joined in W/A order (by weight bits, then activation bits): 8/4 and 8/8 share a model
+    // size, so an order by x would zigzag between them.
+    std::vector<SweepRow> rows = given;
+    std::stable_sort(rows.begin(), rows.end(), [](const SweepRow& a, const SweepRow& b) {
+        return a.weight_bits != b.weight_bits ? a.weight_bits < b.weight_bits : a.act_bits < b.act_bits;
+    });
     std::vector<PlotSeries> s(1);
-    s[0].name = "fixed point (W/A)";
-    for (const auto& r : rows) s[0].points.push_back({r.model_kib, 100 * r.oa, r.precision});
+    s[0].name = "fixed point (W/A), in W/A order";
+    s[0].sort_by_x = false;
+    for (const auto& r : rows) {
+        char tip[128];
+        std::snprintf(tip, sizeof tip, "%s: %.1f KiB, OA %.2f%%, mA %.2f%%", r.precision.c_str(), r.model_kib,
+                      100 * r.oa, 100 * r.ma);
+        s[0].points.push_back({r.model_kib, 100 * r.oa, r.precision, tip});
+    }
     if (float_oa >= 0 && !rows.empty()) {
         PlotSeries f;
         f.name = "float reference";
         f.color = "#d62728";
         double lo = rows[0].model_kib, hi = lo;
         for (const auto& r : rows) lo = std::min(lo, r.model_kib), hi = std::max(hi, r.model_kib);
-        f.points = {{lo, 100 * float_oa, ""}, {hi, 100 * float_oa, "float"}};
+        f.points = {{lo, 100 * float_oa, "", ""}, {hi, 100 * float_oa, "float", ""}};
         s.push_back(f);
     }
-    return svg_plot(title, "model size (KiB of weights and biases)", "overall accuracy (%)", s);
+    return svg_plot(title + " (" + std::to_string(clouds) + (clouds == 1 ? " cloud)" : " clouds)"),
+                    "model size (KiB of weights and biases)", "overall accuracy (%)", s);
 }
 
 void print_sweep(std::ostream& o, const std::vector<SweepRow>& rows) {

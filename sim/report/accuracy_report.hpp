@@ -30,9 +30,9 @@ struct SweepRow {
     std::optional<double> agreement;
 };
 std::string sweep_csv(const std::vector<SweepRow>& rows);
-// OA against model size, one labelled point per precision; `float_oa` as a reference line
-// when >= 0.
-std::string sweep_svg(const std::vector<SweepRow>& rows, double float_oa, const std::string& title);
+// OA against model size, one labelled point per precision, joined in W/A order; `float_oa`
+// as a reference line when >= 0; `clouds` (the data the OA is over) in the title.
+std::string sweep_svg(const std::vector<SweepRow>& rows, double float_oa, const std::string& title, std::size_t clouds);
 void print_sweep(std::ostream& out, const std::vector<SweepRow>& rows);
 
 }  // namespace hls4pc::report

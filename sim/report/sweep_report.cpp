@@ -152,10 +152,21 @@ std::vector<std::string> split_csv_line(const std::string& line) {
     return f;
 }
 
-std::vector<ParetoPoint> pareto_points(const std::vector<dse::SweepRow>& rows) {
+namespace {
+std::string parameters_text(const std::vector<std::string>& columns, const std::vector<std::string>& values) {
+    std::string t;
+    for (std::size_t c = 0; c < columns.size() && c < values.size(); ++c)
+        if (!values[c].empty()) t += (t.empty() ? "" : " ") + columns[c] + "=" + values[c];
+    return t.empty() ? "the base config" : t;
+}
+}  // namespace
+
+std::vector<ParetoPoint> pareto_points(const std::vector<dse::SweepRow>& rows, const std::vector<std::string>& columns) {
     std::vector<ParetoPoint> p;
     for (const auto& r : rows)
-        if (r.ok) p.push_back({r.config, r.samples_per_second, r.res.lut, r.res.bram18, r.fits});
+        if (r.ok)
+            p.push_back({r.config, r.samples_per_second, r.res.lut, r.res.bram18, r.util.lut, r.util.bram18, r.fits,
+                         parameters_text(columns, r.values)});
     return p;
 }
 
@@ -197,7 +208,12 @@ std::vector<ParetoPoint> pareto_points_from_csv(const std::string& csv_text, con
     const auto header = split_csv_line(lines[0]);
     const std::size_t ci = column(header, "config", file), si = column(header, "samples_per_second", file),
                       li = column(header, "lut", file), bi = column(header, "bram18", file),
-                      fi = column(header, "fits", file), st = column(header, "status", file);
+                      fi = column(header, "fits", file), st = column(header, "status", file),
+                      lu = column(header, "lut_util", file), bu = column(header, "bram18_util", file),
+                      first_param = column(header, "configs", file) + 1,
+                      end_param = column(header, "cycles_per_frame", file);
+    const std::vector<std::string> params(header.begin() + (long)first_param,
+                                          header.begin() + (long)std::max(first_param, end_param));
     std::vector<ParetoPoint> p;
     for (std::size_t n = 1; n < lines.size(); ++n) {
         if (lines[n].empty()) continue;
@@ -206,30 +222,65 @@ std::vector<ParetoPoint> pareto_points_from_csv(const std::string& csv_text, con
             throw InputError(file + ":" + std::to_string(n + 1) + ": " + std::to_string(f.size()) + " fields, the header has " +
                              std::to_string(header.size()));
         if (f[st] != "ok") continue;
+        const std::vector<std::string> values(f.begin() + (long)first_param,
+                                              f.begin() + (long)std::max(first_param, end_param));
         p.push_back({parse_index(f[ci], file + ":" + std::to_string(n + 1)), std::atof(f[si].c_str()),
-                     std::atof(f[li].c_str()), std::atof(f[bi].c_str()), f[fi] == "yes"});
+                     std::atof(f[li].c_str()), std::atof(f[bi].c_str()), std::atof(f[lu].c_str()),
+                     std::atof(f[bu].c_str()), f[fi] == "yes", parameters_text(params, values)});
     }
     return p;
 }
 
 std::string pareto_svg(const std::vector<ParetoPoint>& points, const std::string& title) {
-    auto panel = [&](const std::string& what, auto cost_of) {
+    constexpr std::size_t kLabelled = 40;  // more labels than this on a front are unreadable
+    std::vector<std::size_t> labelled;     // indices into points, in first-seen order
+    auto tooltip = [](const ParetoPoint& p) {
+        return "#" + std::to_string(p.config) + ": " + p.parameters + " (" + rate_text(p.samples_per_second) +
+               " samples/s, " + resources::count_text(p.lut) + " LUT, " +
+               resources::count_text(p.bram18, true) + " BRAM18" + (p.fits ? "" : ", over the device") + ")";
+    };
+    auto panel = [&](const std::string& what, auto cost_of, auto util_of) {
+        // The front among the configs that fit: a config over the device is no design point.
+        std::vector<std::size_t> fitting;
         std::vector<double> cost, sps;
-        for (const auto& p : points) cost.push_back(cost_of(p)), sps.push_back(p.samples_per_second);
+        double limit = 0;
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const auto& p = points[i];
+            if (util_of(p) > 0 && limit == 0) limit = cost_of(p) / util_of(p);
+            if (!p.fits) continue;
+            fitting.push_back(i);
+            cost.push_back(cost_of(p)), sps.push_back(p.samples_per_second);
+        }
         const auto front = dse::pareto_front(cost, sps);
-        PlotSeries fits{"configs (" + std::to_string(points.size()) + ")", {}, "#9e9e9e", false, 2.5};
-        PlotSeries over{"over the device", {}, "#e57373", false, 2.5};
-        PlotSeries pf{"Pareto front (" + std::to_string(front.size()) + ")", {}, "#1f77b4", true, 4};
-        for (const auto& p : points) (p.fits ? fits : over).points.push_back({cost_of(p), p.samples_per_second, ""});
-        for (std::size_t i : front)
-            pf.points.push_back({cost[i], sps[i], front.size() <= 40 ? "#" + std::to_string(points[i].config) : ""});
+        PlotSeries fits{"configs that fit (" + std::to_string(fitting.size()) + ")", {}, "#9e9e9e", false, 2.5};
+        PlotSeries over{"over the device (" + std::to_string(points.size() - fitting.size()) + ")", {}, "#e57373",
+                        false, 2.5};
+        PlotSeries pf{"Pareto front of those that fit (" + std::to_string(front.size()) + ")", {}, "#1f77b4", true, 4};
+        for (const auto& p : points)
+            (p.fits ? fits : over).points.push_back({cost_of(p), p.samples_per_second, "", tooltip(p)});
+        for (std::size_t f : front) {
+            const std::size_t i = fitting[f];
+            const bool label = front.size() <= kLabelled;
+            pf.points.push_back({cost[f], sps[f], label ? "#" + std::to_string(points[i].config) : "", tooltip(points[i])});
+            if (label && std::find(labelled.begin(), labelled.end(), i) == labelled.end()) labelled.push_back(i);
+        }
         std::vector<PlotSeries> s{fits};
         if (!over.points.empty()) s.push_back(over);
         s.push_back(pf);
-        return svg_plot(title + ": samples/s vs " + what, what, "samples per second", s);
+        std::vector<PlotLimit> limits;
+        if (limit > 0) limits.push_back({limit, "device: " + resources::count_text(limit) + " " + what});
+        return svg_plot(title + ": samples/s vs " + what, what, "samples per second", s, limits);
     };
-    return svg_side_by_side({panel("LUT", [](const ParetoPoint& p) { return p.lut; }),
-                             panel("BRAM18", [](const ParetoPoint& p) { return p.bram18; })});
+    const std::string lut = panel("LUT", [](const ParetoPoint& p) { return p.lut; },
+                                  [](const ParetoPoint& p) { return p.lut_util; });
+    const std::string bram = panel("BRAM18", [](const ParetoPoint& p) { return p.bram18; },
+                                   [](const ParetoPoint& p) { return p.bram18_util; });
+    std::sort(labelled.begin(), labelled.end(),
+              [&](std::size_t a, std::size_t b) { return points[a].config < points[b].config; });
+    std::vector<std::string> notes;
+    if (!labelled.empty()) notes.push_back("The configs on the fronts (hover over any point for its parameters):");
+    for (std::size_t i : labelled) notes.push_back(tooltip(points[i]));
+    return svg_side_by_side({lut, bram}, notes);
 }
 
 std::string merge_sweep_csvs(const std::vector<std::string>& texts, const std::vector<std::string>& names) {

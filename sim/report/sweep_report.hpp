@@ -29,13 +29,19 @@ nlohmann::json sweep_json(const dse::ParameterSpace& space, std::size_t configs,
 struct ParetoPoint {
     std::size_t config = 0;
     double samples_per_second = 0, lut = 0, bram18 = 0;
+    double lut_util = 0, bram18_util = 0;  // of the device: where its limit lies (lut / lut_util)
     bool fits = true;
+    std::string parameters;  // "path=value ..." of the columns the config sets
 };
-std::vector<ParetoPoint> pareto_points(const std::vector<dse::SweepRow>& rows);  // the valid rows
+// The valid rows; `columns`: the space's (ParameterSpace::columns), aligned to each row's values.
+std::vector<ParetoPoint> pareto_points(const std::vector<dse::SweepRow>& rows, const std::vector<std::string>& columns);
+// The parameter columns are those between `configs` and `cycles_per_frame`.
 std::vector<ParetoPoint> pareto_points_from_csv(const std::string& csv_text, const std::string& file);
-// Two panels: throughput against LUTs and against BRAM18; every config a grey dot (red when
-// it does not fit the device), the Pareto front (dse::pareto_front) joined and labelled
-// with the config index.
+// Two panels: throughput against LUTs and against BRAM18. The Pareto front (dse::pareto_front)
+// is over the configs that fit the device (blue, joined, labelled #<config>); the others are
+// grey dots, those over the device red, and the device's limit a dashed line. Every point's
+// tooltip names its config and parameters; a legend under the panels maps each #n on a front
+// to its parameter values.
 std::string pareto_svg(const std::vector<ParetoPoint>& points, const std::string& title);
 
 // The shard CSVs (their texts, `names` for errors) merged into the unsharded CSV: one header
