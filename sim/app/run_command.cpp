@@ -157,8 +157,11 @@ void add_run_command(CLI::App& parent, CommandRun& run) {
                     "HDF5 data (a .h5 file, list file, directory or glob; docs/data.md); default: the bundled "
                     "data/procedural40");
     cmd->add_flag("--synthetic", o->run.synthetic, "synthetic clouds instead of a data set (no labels)");
-    cmd->add_option("--frames", o->run.frames, "clouds simulated in SystemC, back to back (the first of the data)")
-        ->check(CLI::Range(1, 1 << 20));
+    CLI::Option* frames =
+        cmd->add_option("--frames", o->run.frames,
+                        "clouds simulated in SystemC, back to back (the first of the data; with --sweep-precision "
+                        "none unless given)")
+            ->check(CLI::Range(1, 1 << 20));
     cmd->add_option("--limit", o->run.limit, "use only N clouds of the data set (which: --pick)");
     cmd->add_option("--pick", o->run.pick,
                     "which clouds --limit takes: first (the first N; the real test files are sorted by class), "
@@ -192,7 +195,8 @@ void add_run_command(CLI::App& parent, CommandRun& run) {
                     "docs/pipeline.md");
     cmd->add_option("--max-cycles", o->run.max_cycles, "stop the simulation after this many cycles (0: automatic)")
         ->check(CLI::Range(std::uint64_t(0), std::uint64_t(1) << 50));
-    cmd->callback([o, &run] {
+    cmd->callback([o, frames, &run] {
+        o->run.frames_given = frames->count() > 0;
         run = [o] { return run_pipeline(*o); };
     });
 }

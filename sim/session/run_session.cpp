@@ -229,6 +229,9 @@ RunResult run_session(RunOptions o) {
     // run or alone) and re-quantization (--precision, --sweep-precision). Reading them is
     // about a third of a functional run's start.
     const bool with_float = o.functional ? o.with_float && !o.no_float : !o.no_float;
+    // The sweep is about accuracy: its runs are functional, and SystemC frames beside them
+    // only when asked for.
+    const bool sweep_only = !o.precision_sweep.empty() && !o.functional && !o.frames_given && !o.vcd && !o.size_depths;
     o.pipeline.float_weights =
         o.pipeline.float_weights && (o.float_only || with_float || !o.precision.empty() || !o.precision_sweep.empty());
     Pipeline p = load_pipeline(o.pipeline);
@@ -284,8 +287,10 @@ RunResult run_session(RunOptions o) {
     std::uint64_t ignored = 0;
     const auto frames = accuracy::quantize_clouds(timed_clouds, g.point_format, &ignored);
     std::vector<std::uint64_t> fifo_depths = s.estimate.fifo_depths;
-    if (o.functional) {
+    if (o.functional || sweep_only) {
         s.mode = "functional";
+        if (sweep_only)
+            s.no_systemc_reason = "--sweep-precision runs no SystemC frames unless asked; --frames N simulates them too";
         s.functional = accuracy_run ? result.evaluation->fixed : functional::run_functional(g, frames, o.threads);
         if (o.capture_streams) {
             result.streams.resize(frames.size());

@@ -31,6 +31,9 @@ namespace hls4pc::session {
 struct RunOptions {
     PipelineOptions pipeline;
     std::uint64_t frames = 3;  // clouds simulated in SystemC, back to back (the first of the data)
+    // --frames was given. A precision sweep runs no SystemC unless asked: by --frames, or by
+    // an output only SystemC makes (vcd, size_depths).
+    bool frames_given = false;
     std::string data;          // HDF5 data (docs/data.md); "" = the bundled data/procedural40
     bool synthetic = false;    // synthetic clouds instead of a data set (no labels)
     std::uint64_t data_seed = 7;     // of the synthetic clouds

@@ -125,7 +125,8 @@ TEST_CASE("precision sweep writes CSV and SVG, --float runs the reference alone"
     // n/a in the table), not 0%.
     CHECK_THAT(c, Contains(",\n16/16,") && EndsWith(",\n"));
     CHECK_THAT(r.out, Contains("precision sweep") && Contains("n/a"));
-    CHECK_THAT(testsupport::slurp(svg), Contains("<svg") && Contains("4/4") && Contains("16/16"));
+    CHECK_THAT(testsupport::slurp(svg), Contains("<svg") && Contains("4/4") && Contains("16/16") &&
+                                            Contains("accuracy against model size (12 clouds)"));
     // Without --weights on real data: a loud warning that the accuracy is chance level.
     r = run_cli("run --model " + t.model + " --hw " + t.hw + " --data " + t.data + "/test_files.txt --functional");
     CHECK(r.exit_code == 0);
@@ -158,4 +159,73 @@ TEST_CASE("accuracy run: bad data and precision are exit 2, nothing written", "[
     r = run_cli("run --model " + t.model + " --hw " + t.hw + " --data " + dir.file("small"));
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Contains("32") && Contains("64"));
+}
+
+TEST_CASE("precision sweep: no SystemC frames unless --frames asks for them", "[app][accuracy]") {
+    ScratchDir dir("accuracy-sweep-systemc");
+    const Tiny t = make_tiny(dir);
+    const std::string a = dir.file("a.json"), b = dir.file("b.json");
+    auto r = run_cli("run " + common(t) + " --no-fifo-search --sweep-precision 8/8 --report " + a);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.out, Contains("--sweep-precision runs no SystemC frames unless asked") && Contains("precision sweep"));
+    CHECK_THAT(r.err, !Contains("simulating"));
+    auto j = nlohmann::json::parse(testsupport::slurp(a));
+    CHECK(j["mode"] == "functional");
+    CHECK(j["throughput"]["frames_simulated"] == 0);
+    CHECK(j["frames"].size() == 12);
+    // The base run keeps its float reference (the sweep's agreement is against it).
+    CHECK(j["precision_sweep"][0]["agreement_fixed_float"].is_number());
+    r = run_cli("run " + common(t) + " --no-fifo-search --sweep-precision 8/8 --frames 2 --report " + b);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.out, Contains("throughput (SystemC, 2 frames"));
+    j = nlohmann::json::parse(testsupport::slurp(b));
+    CHECK(j["mode"] == "systemc");
+    CHECK(j["throughput"]["frames_simulated"] == 2);
+}
+
+TEST_CASE("accuracy text: misclassified frames first, by class name, and per-class accuracy", "[app][accuracy]") {
+    ScratchDir dir("accuracy-text");
+    const Tiny t = make_tiny(dir);
+    const std::string report = dir.file("r.json");
+    // Seeded random weights: most of the 12 clouds are misclassified.
+    const auto r = run_cli("run " + common(t) + " --functional --report " + report);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(testsupport::slurp(report));
+    const auto& pc = j["accuracy"]["per_class"];
+    std::istringstream in(r.out);
+    std::string line;
+    while (std::getline(in, line) && line.rfind("frames (", 0) != 0) {}
+    const std::size_t wrong = 12 - j["accuracy"]["correct"].get<std::size_t>();
+    REQUIRE(wrong > 0);
+    CHECK_THAT(line, Contains(std::to_string(wrong) + " misclassified, listed first"));
+    std::getline(in, line);  // the header
+    for (std::size_t i = 0; i < 12; ++i) {
+        REQUIRE(std::getline(in, line));
+        std::istringstream row(line);
+        std::size_t f;
+        std::int64_t predicted, label;
+        std::string predicted_name, label_name;
+        row >> f >> predicted >> predicted_name >> label >> label_name;
+        INFO(line);
+        CHECK(j["frames"][f]["predicted"] == predicted);
+        CHECK(j["frames"][f]["label"] == label);
+        CHECK(label_name == pc[label]["name"]);
+        CHECK((i < wrong) == (predicted != label));
+        std::string mark;
+        row >> mark;
+        CHECK((mark == "x") == (predicted != label));
+    }
+    // The per-class table: every class with clouds, correct/total as in the JSON.
+    for (const auto& c : pc) {
+        if (c["total"] == 0) continue;
+        const std::string cell = c["name"].get<std::string>();
+        const auto at = r.out.find(cell + " ", r.out.find("per class (fixed point"));
+        REQUIRE(at != std::string::npos);
+        std::istringstream cellin(r.out.substr(at + cell.size()));
+        std::string ratio;
+        cellin >> ratio;
+        CHECK(ratio == std::to_string(c["correct"].get<int>()) + "/" + std::to_string(c["total"].get<int>()));
+    }
 }
