@@ -1,10 +1,12 @@
 #include "report/accuracy_report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <iomanip>
 #include <sstream>
 
 #include "report/svg_plot.hpp"
+#include "report/text_layout.hpp"
 
 namespace hls4pc::report {
 
@@ -54,6 +56,33 @@ json layer_errors_json(const accuracy::Evaluation& e) {
     return j;
 }
 
+void print_per_class(std::ostream& o, const accuracy::ClassificationMetrics& m) {
+    std::vector<const accuracy::ClassAccuracy*> shown;
+    std::size_t name_w = 5;
+    for (const auto& c : m.per_class)
+        if (c.total) shown.push_back(&c), name_w = std::max(name_w, std::min<std::size_t>(c.name.size(), 20));
+    if (shown.empty()) return;
+    // As many columns of "name correct/total pct" as 100 columns hold, filled down.
+    const std::size_t cell = name_w + 17, cols = std::max<std::size_t>(1, (kTextWidth - 2) / cell);
+    const std::size_t rows = (shown.size() + cols - 1) / cols;
+    o << "  per class (fixed point, correct/total; " << shown.size() << " of " << m.per_class.size()
+      << " classes have clouds)\n";
+    for (std::size_t r = 0; r < rows; ++r) {
+        std::string line = "  ";
+        for (std::size_t c = 0; c < cols && c * rows + r < shown.size(); ++c) {
+            const auto& a = *shown[c * rows + r];
+            const std::string name = a.name.empty() ? "class " + std::to_string(&a - m.per_class.data()) : a.name;
+            char b[96];
+            std::snprintf(b, sizeof b, "%-*.*s %5s %7s   ", (int)name_w, (int)name_w, name.c_str(),
+                          (std::to_string(a.correct) + "/" + std::to_string(a.total)).c_str(),
+                          pct((double)a.correct / (double)a.total).c_str());
+            line += b;
+        }
+        while (!line.empty() && line.back() == ' ') line.pop_back();
+        o << line << "\n";
+    }
+}
+
 void print_accuracy(std::ostream& o, const accuracy::Evaluation& e) {
     const auto& m = e.fixed_metrics;
     o << "accuracy (" << e.fixed.size() << " clouds, fixed point"
@@ -73,9 +102,11 @@ void print_accuracy(std::ostream& o, const accuracy::Evaluation& e) {
           << e.max_logit_diff << "\n";
     }
     if (e.input_overflows) o << "  input coordinates saturated by the point format: " << e.input_overflows << "\n";
+    if (m.samples) print_per_class(o, m);
     if (!e.layers.empty()) {
         o << "\n  " << std::left << std::setw(18) << "layer" << std::right << std::setw(12) << "rms error"
-          << std::setw(12) << "max error" << std::setw(12) << "rms float" << "   (fixed - float, first frames)\n";
+          << std::setw(12) << "max error" << std::setw(12) << "rms float" << "   (fixed - float, the first "
+          << e.compared_frames << (e.compared_frames == 1 ? " frame)\n" : " frames)\n");
         for (const auto& l : e.layers)
             o << "  " << std::left << std::setw(18) << l.name << std::right << std::setprecision(5) << std::setw(12)
               << l.rms_error << std::setw(12) << l.max_error << std::setw(12) << l.rms_float << "\n";
@@ -95,20 +126,33 @@ std::string sweep_csv(const std::vector<SweepRow>& rows) {
     return o.str();
 }
 
-std::string sweep_svg(const std::vector<SweepRow>& rows, double float_oa, const std::string& title) {
+std::string sweep_svg(const std::vector<SweepRow>& given, double float_oa, const std::string& title, std::size_t clouds) {
+    // Joined in W/A order (by weight bits, then activation bits): 8/4 and 8/8 share a model
+    // size, so an order by x would zigzag between them.
+    std::vector<SweepRow> rows = given;
+    std::stable_sort(rows.begin(), rows.end(), [](const SweepRow& a, const SweepRow& b) {
+        return a.weight_bits != b.weight_bits ? a.weight_bits < b.weight_bits : a.act_bits < b.act_bits;
+    });
     std::vector<PlotSeries> s(1);
-    s[0].name = "fixed point (W/A)";
-    for (const auto& r : rows) s[0].points.push_back({r.model_kib, 100 * r.oa, r.precision});
+    s[0].name = "fixed point (W/A), in W/A order";
+    s[0].sort_by_x = false;
+    for (const auto& r : rows) {
+        char tip[128];
+        std::snprintf(tip, sizeof tip, "%s: %.1f KiB, OA %.2f%%, mA %.2f%%", r.precision.c_str(), r.model_kib,
+                      100 * r.oa, 100 * r.ma);
+        s[0].points.push_back({r.model_kib, 100 * r.oa, r.precision, tip});
+    }
     if (float_oa >= 0 && !rows.empty()) {
         PlotSeries f;
         f.name = "float reference";
         f.color = "#d62728";
         double lo = rows[0].model_kib, hi = lo;
         for (const auto& r : rows) lo = std::min(lo, r.model_kib), hi = std::max(hi, r.model_kib);
-        f.points = {{lo, 100 * float_oa, ""}, {hi, 100 * float_oa, "float"}};
+        f.points = {{lo, 100 * float_oa, "", ""}, {hi, 100 * float_oa, "float", ""}};
         s.push_back(f);
     }
-    return svg_plot(title, "model size (KiB of weights and biases)", "overall accuracy (%)", s);
+    return svg_plot(title + " (" + std::to_string(clouds) + (clouds == 1 ? " cloud)" : " clouds)"),
+                    "model size (KiB of weights and biases)", "overall accuracy (%)", s);
 }
 
 void print_sweep(std::ostream& o, const std::vector<SweepRow>& rows) {
