@@ -38,27 +38,6 @@ std::string grouped(double v, int decimals) {
     return (v < 0 && (out != "0" || frac.find_first_not_of(".0") != std::string::npos) ? "-" : "") + out + frac;
 }
 
-std::string tick(double v) {
-    const double a = std::fabs(v);
-    char buf[32];
-    auto with = [&](double scaled, const char* unit) {
-        std::snprintf(buf, sizeof buf, "%g%s", std::round(scaled * 100) / 100, unit);
-        return std::string(buf);
-    };
-    if (a >= 1e9) return with(v / 1e9, "G");
-    if (a >= 1e6) return with(v / 1e6, "M");
-    if (a >= 1e3) return with(v / 1e3, "k");
-    return with(v, "");
-}
-
-double tick_step(double max, int target) {
-    if (!(max > 0)) return 1;
-    const double raw = max / target;
-    const double mag = std::pow(10, std::floor(std::log10(raw)));
-    const double f = raw / mag;
-    return (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * mag;
-}
-
 std::string percent(double fraction, int decimals) {
     if (!std::isfinite(fraction)) return "n/a";
     char buf[32];

@@ -11,10 +11,6 @@ namespace hls4pc::report::html {
 std::string escape(const std::string& s);  // text and attribute values
 // 556547 -> "556,547"; fractional values keep `decimals` digits.
 std::string grouped(double v, int decimals = 0);
-// An axis tick: 1500000 -> "1.5M", 250000 -> "250k", 12 -> "12" (never an exponent).
-std::string tick(double v);
-// The step of about `target` ticks over [0, max]: 1, 2 or 5 times a power of ten.
-double tick_step(double max, int target = 6);
 std::string percent(double fraction, int decimals = 1);
 
 // The stage states' colours, the same in the graph, the legend and the tables.

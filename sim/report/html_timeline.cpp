@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "report/html_markup.hpp"
+#include "report/svg_plot.hpp"
 
 namespace hls4pc::report::html {
 
@@ -19,12 +20,12 @@ std::uint64_t u64(const json& j, const char* key) {
 
 // Ticks along a time axis of `width` pixels from x0, for cycles 0..end.
 void time_axis(std::ostream& o, double x0, double width, double y_top, double y_axis, double end) {
-    const double step = tick_step(end);
+    const double step = nice_step(end, 6);
     for (double t = 0; t <= end * 1.0001; t += step) {
         const double x = x0 + t / end * width;
         o << "<line x1=\"" << x << "\" y1=\"" << y_top << "\" x2=\"" << x << "\" y2=\"" << y_axis
           << "\" stroke=\"#e4e4e4\"/><text x=\"" << x << "\" y=\"" << y_axis + 13
-          << "\" text-anchor=\"middle\" font-size=\"10\">" << tick(t) << "</text>";
+          << "\" text-anchor=\"middle\" font-size=\"10\">" << tick_text(t, step) << "</text>";
     }
     o << "<text x=\"" << x0 + width / 2 << "\" y=\"" << y_axis + 28 << "\" text-anchor=\"middle\">cycles</text>\n";
 }
@@ -123,16 +124,16 @@ std::string occupancy_svg(const json& report, std::size_t count) {
           << "," << oy << ")\"><text x=\"" << L << "\" y=\"14\" font-size=\"11\">" << escape(f.value("name", "")) << " ("
           << (depth > 0 ? "depth " + grouped(depth) : std::string("unbounded")) << ", most "
           << grouped((double)u64(f, "max_occupancy")) << " words, " << grouped(mean_of(bins), 1) << " on average)</text>";
-        const double ystep = std::max(1.0, tick_step(ymax, 4));  // whole words
+        const double ystep = std::max(1.0, nice_step(ymax, 4));  // whole words
         for (double y = 0; y <= ymax * 1.0001; y += ystep) {
             const double py = T + ph - y / ymax * ph;
             o << "<line x1=\"" << L << "\" y1=\"" << py << "\" x2=\"" << L + pw << "\" y2=\"" << py
-              << "\" stroke=\"#eee\"/><text x=\"" << L - 4 << "\" y=\"" << py + 3 << "\" text-anchor=\"end\">" << tick(y)
+              << "\" stroke=\"#eee\"/><text x=\"" << L - 4 << "\" y=\"" << py + 3 << "\" text-anchor=\"end\">" << tick_text(y, ystep)
               << "</text>";
         }
-        const double xstep = tick_step(end, 5);
+        const double xstep = nice_step(end, 5);
         for (double t = 0; t <= end * 1.0001; t += xstep)
-            o << "<text x=\"" << L + t / end * pw << "\" y=\"" << T + ph + 13 << "\" text-anchor=\"middle\">" << tick(t)
+            o << "<text x=\"" << L + t / end * pw << "\" y=\"" << T + ph + 13 << "\" text-anchor=\"middle\">" << tick_text(t, xstep)
               << "</text>";
         o << "<text x=\"" << L + pw / 2 << "\" y=\"" << T + ph + 27 << "\" text-anchor=\"middle\">cycles (most words in each "
           << grouped(bin) << "-cycle span)</text>";

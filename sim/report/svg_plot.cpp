@@ -1,5 +1,7 @@
 #include "report/svg_plot.hpp"
 
+#include "report/html_markup.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,16 +10,8 @@
 namespace hls4pc::report {
 
 namespace {
-std::string esc(const std::string& s) {
-    std::string o;
-    for (char c : s) {
-        if (c == '<') o += "&lt;";
-        else if (c == '>') o += "&gt;";
-        else if (c == '&') o += "&amp;";
-        else o += c;
-    }
-    return o;
-}
+using html::escape;
+std::string esc(const std::string& s) { return escape(s); }
 std::string num(double v) {
     char b[32];
     std::snprintf(b, sizeof b, "%.4g", v);
@@ -26,14 +20,19 @@ std::string num(double v) {
 // Round the range out to "nice" tick steps.
 void nice_range(double& lo, double& hi, double& step) {
     if (hi <= lo) hi = lo + 1;
-    const double raw = (hi - lo) / 5;
-    const double mag = std::pow(10, std::floor(std::log10(raw)));
-    const double f = raw / mag;
-    step = (f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10) * mag;
+    step = nice_step(hi - lo, 5);
     lo = std::floor(lo / step) * step;
     hi = std::ceil(hi / step) * step;
 }
 }  // namespace
+
+double nice_step(double span, int target) {
+    if (!(span > 0)) return 1;
+    const double raw = span / target;
+    const double mag = std::pow(10, std::floor(std::log10(raw)));
+    const double f = raw / mag;
+    return (f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10) * mag;
+}
 
 std::string tick_text(double v, double step) {
     const char* unit = "";

@@ -35,6 +35,8 @@ std::string svg_plot(const std::string& title, const std::string& x_label, const
 // (a legend) as lines of text below them.
 std::string svg_side_by_side(const std::vector<std::string>& charts, const std::vector<std::string>& notes = {});
 
+// The step of about `target` ticks over `span`: 1, 2 or 5 times a power of ten.
+double nice_step(double span, int target);
 // An axis tick as people read it: 150k, not 1.5e+05; as many decimals as the step needs.
 std::string tick_text(double v, double step);
 
