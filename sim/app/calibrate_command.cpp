@@ -32,6 +32,7 @@
 #include "timing/estimate.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/interrupt_cleanup.hpp"
 
 namespace hls4pc::app {
 
@@ -124,6 +125,7 @@ int run_calibrate_schedules(const CalibrateOptions& o) {
 
     // Written beside OUT, read back and built before it takes OUT's name.
     const std::string check = out_abs.string() + ".check." + std::to_string(::getpid());
+    InterruptCleanup check_cleanup(check);
     RemoveUnlessReleased guard{check};
     {
         std::ofstream f(check, std::ios::binary | std::ios::trunc);
@@ -144,6 +146,7 @@ int run_calibrate_schedules(const CalibrateOptions& o) {
     if (std::rename(check.c_str(), out_abs.c_str()) != 0)
         throw InputError("--write-hw " + o.write_hw + ": cannot move the finished file into place");
     guard.path.clear();
+    check_cleanup.release();
 
     auto& out = std::cout;
     out << "calibrate: " << c.stages.size() << " of " << g.stages.size() << " stages matched from "

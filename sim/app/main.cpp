@@ -8,12 +8,14 @@
 
 #include "app/command.hpp"
 #include "util/error.hpp"
+#include "util/interrupt_cleanup.hpp"
 
 // libsystemc (linked for the timed pipeline) references sc_main; the CLI has its own main.
 extern "C" int sc_main(int, char**) { return 0; }
 
 int main(int argc, char** argv) {
     setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);  // stdout is for results
+    hls4pc::install_interrupt_cleanup();  // before any worker thread
     auto logger = spdlog::stderr_color_mt("hls4pc");
     spdlog::set_default_logger(logger);
     spdlog::set_pattern("[%l] %v");

@@ -14,6 +14,7 @@
 #include "io/hdf5_errors.hpp"
 #include "shapes/procedural_shapes.hpp"
 #include "util/error.hpp"
+#include "util/interrupt_cleanup.hpp"
 #include "util/splitmix.hpp"
 
 namespace hls4pc::io {
@@ -160,6 +161,7 @@ ProceduralSummary write_procedural_dataset(const std::string& out_dir, const Pro
         if (ec) throw InputError(where + ": cannot create " + out.parent_path().string() + ": " + ec.message());
     }
     const fs::path staging = out.string() + ".tmp." + std::to_string(::getpid());
+    InterruptCleanup staging_cleanup(staging.string());  // Ctrl-C removes it and its partial .h5
     fs::remove_all(staging, ec);
     if (!fs::create_directory(staging, ec) || ec)
         throw InputError(where + ": cannot create the staging directory " + staging.string() + ": " +
@@ -179,6 +181,8 @@ ProceduralSummary write_procedural_dataset(const std::string& out_dir, const Pro
 
         // Move into place: the whole directory when DIR is new (or empty), else file by file
         // (each rename atomic), then stale data files of an earlier run go.
+        // An interrupt amid the renames would leave a mix of two data sets.
+        const InterruptShield shield;
         const bool fresh = !fs::exists(out, ec) || fs::is_empty(out, ec);
         if (fresh) {
             fs::rename(staging, out, ec);  // replaces an empty directory

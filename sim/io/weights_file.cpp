@@ -10,6 +10,7 @@
 #include "fixed/quantize.hpp"
 #include "io/hdf5_errors.hpp"
 #include "util/error.hpp"
+#include "util/interrupt_cleanup.hpp"
 
 namespace hls4pc::io {
 
@@ -217,6 +218,7 @@ WeightsFile load_weights_file(const std::string& path, const WeightsReadOptions&
 void write_weights_file(const std::string& path, const WeightsFile& w) {
     silence_hdf5();
     const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+    const InterruptCleanup cleanup(tmp);
     try {
         H5::H5File f(tmp, H5F_ACC_TRUNC);
         H5::Group root = f.openGroup("/");

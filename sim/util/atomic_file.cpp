@@ -8,11 +8,13 @@
 #include <unistd.h>
 
 #include "util/error.hpp"
+#include "util/interrupt_cleanup.hpp"
 
 namespace hls4pc {
 
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& writer) {
     const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+    const InterruptCleanup cleanup(tmp);
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         if (!out) throw InputError(path + ": cannot create output file: " + std::strerror(errno));
@@ -42,6 +44,7 @@ void check_output_file(const std::string& path, const std::string& option) {
     if (std::filesystem::is_directory(path, ec))
         throw InputError(option + " " + path + ": is a directory, expected a file path");
     const std::string probe = path + ".tmp." + std::to_string(::getpid());
+    const InterruptCleanup cleanup(probe);
     {
         std::ofstream out(probe, std::ios::binary | std::ios::trunc);
         if (!out) throw InputError(option + " " + path + ": cannot create the file: " + std::strerror(errno));

@@ -23,6 +23,7 @@ StagedDirectory::StagedDirectory(std::string dir, std::string marker, std::strin
                              " (not written by hls4pc-sim); choose a new directory or empty it");
     }
     staging_ = dir_ + ".partial." + std::to_string(::getpid());
+    staging_cleanup_.track(staging_);
     fs::remove_all(staging_, ec);
     fs::create_directories(staging_, ec);
     if (ec) throw InputError(option_ + " " + dir_ + ": cannot create " + staging_ + " (" + ec.message() + ")");
@@ -45,6 +46,9 @@ std::string StagedDirectory::path(const std::string& relative) const {
 void StagedDirectory::commit() {
     std::error_code ec;
     const std::string old = dir_ + ".old." + std::to_string(::getpid());
+    InterruptCleanup old_cleanup(old);
+    // An interrupt between the two renames would leave neither the old nor the new `dir`.
+    InterruptShield shield;
     const bool existed = fs::exists(dir_, ec);
     if (existed) {
         fs::rename(dir_, old, ec);
@@ -57,6 +61,7 @@ void StagedDirectory::commit() {
         throw InputError(option_ + " " + dir_ + ": cannot move the finished output into place (" + why + ")");
     }
     committed_ = true;
+    staging_cleanup_.release();
     if (existed) fs::remove_all(old, ec);
 }
 

@@ -9,6 +9,8 @@
 
 #include <string>
 
+#include "util/interrupt_cleanup.hpp"
+
 namespace hls4pc {
 
 class StagedDirectory {
@@ -27,6 +29,7 @@ public:
 private:
     std::string dir_, staging_, marker_, option_;
     bool committed_ = false;
+    InterruptCleanup staging_cleanup_;  // Ctrl-C removes the staging directory too
 };
 
 }  // namespace hls4pc

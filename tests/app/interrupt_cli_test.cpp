@@ -1,0 +1,168 @@
+// Ctrl-C and SIGTERM (issue 19, item 6): the CLI is started as a child, signalled once its
+// staging path exists, and must say "interrupted", die of the signal and leave no
+// "D.partial.<pid>/" (run --dump-dir) or "D.tmp.<pid>/" with its partial .h5 (make-dataset).
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <fcntl.h>
+#include <filesystem>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+#include <vector>
+
+#include "support/paths.hpp"
+#include "support/run_cli.hpp"
+#include "support/scratch.hpp"
+#include "util/interrupt_cleanup.hpp"
+
+extern char** environ;
+
+using Catch::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+
+pid_t spawn_cli(const std::vector<std::string>& args, const std::string& err_file) {
+    std::vector<std::string> all{testsupport::sim_exe()};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : all) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    // A test run from a background shell ignores SIGINT; the child must not inherit that.
+    posix_spawnattr_t at;
+    posix_spawnattr_init(&at);
+    sigset_t def, none;
+    sigemptyset(&def);
+    sigaddset(&def, SIGINT);
+    sigaddset(&def, SIGTERM);
+    sigemptyset(&none);
+    posix_spawnattr_setsigdefault(&at, &def);
+    posix_spawnattr_setsigmask(&at, &none);
+    posix_spawnattr_setflags(&at, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
+    pid_t pid = -1;
+    const int rc = posix_spawn(&pid, argv[0], &fa, &at, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
+    posix_spawnattr_destroy(&at);
+    REQUIRE(rc == 0);
+    return pid;
+}
+
+// Polls `ready` for up to 60 s; false when the child ended first or time ran out.
+template <class F>
+bool wait_until(pid_t pid, F ready) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < until) {
+        if (ready()) return true;
+        int st;
+        if (waitpid(pid, &st, WNOHANG) == pid) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+}
+
+int reap(pid_t pid) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    int st = 0;
+    while (waitpid(pid, &st, WNOHANG) == 0) {
+        if (std::chrono::steady_clock::now() > until) {
+            kill(pid, SIGKILL);
+            waitpid(pid, &st, 0);
+            FAIL("the child did not end within 30 s of the signal");
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return st;
+}
+
+// Names under `dir` that look like a staging path of some process.
+std::vector<std::string> leftovers(const fs::path& dir) {
+    std::vector<std::string> v;
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
+        const std::string n = e.path().filename().string();
+        if (n.find(".partial.") != std::string::npos || n.find(".tmp.") != std::string::npos ||
+            n.find(".old.") != std::string::npos)
+            v.push_back(e.path().string());
+    }
+    return v;
+}
+
+void expect_interrupted(int status, int sig, const std::string& err_file) {
+    INFO("stderr: " << testsupport::slurp(err_file));
+    REQUIRE(WIFSIGNALED(status));
+    CHECK(WTERMSIG(status) == sig);
+    CHECK_THAT(testsupport::slurp(err_file), Contains("hls4pc-sim: interrupted"));
+}
+
+}  // namespace
+
+TEST_CASE("run --dump-dir interrupted by SIGINT or SIGTERM removes D.partial.<pid>", "[cli][interrupt]") {
+    const int sig = GENERATE(SIGINT, SIGTERM);
+    testsupport::ScratchDir dir("interrupt-run");
+    const std::string dumps = dir.file("dumps"), err = dir.file("err.txt");
+    const pid_t pid = spawn_cli({"run", "--synthetic", "--frames", "4000", "--no-fifo-search", "--dump-dir", dumps}, err);
+    const fs::path staging = dumps + ".partial." + std::to_string(pid);
+    REQUIRE(wait_until(pid, [&] { return fs::exists(staging); }));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // into the SystemC run
+    kill(pid, sig);
+    expect_interrupted(reap(pid), sig, err);
+    CHECK_FALSE(fs::exists(staging));
+    CHECK_FALSE(fs::exists(dumps));
+    CHECK(leftovers(dir.path).empty());
+}
+
+TEST_CASE("an interrupted run leaves the previous --dump-dir as it was", "[cli][interrupt]") {
+    testsupport::ScratchDir dir("interrupt-rerun");
+    const std::string dumps = dir.file("dumps"), err = dir.file("err.txt");
+    const auto first = testsupport::run_cli("run --synthetic --frames 1 --no-fifo-search --dump-dir " + dumps);
+    REQUIRE(first.exit_code == 0);
+    REQUIRE(fs::exists(fs::path(dumps) / "manifest.json"));
+    const pid_t pid = spawn_cli({"run", "--synthetic", "--frames", "4000", "--no-fifo-search", "--dump-dir", dumps}, err);
+    REQUIRE(wait_until(pid, [&] { return fs::exists(dumps + ".partial." + std::to_string(pid)); }));
+    kill(pid, SIGINT);
+    expect_interrupted(reap(pid), SIGINT, err);
+    CHECK(fs::exists(fs::path(dumps) / "manifest.json"));
+    CHECK(leftovers(dir.path).empty());
+}
+
+TEST_CASE("make-dataset interrupted by SIGINT or SIGTERM removes D.tmp.<pid> and its partial .h5",
+          "[cli][interrupt]") {
+    const int sig = GENERATE(SIGINT, SIGTERM);
+    testsupport::ScratchDir dir("interrupt-dataset");
+    const std::string out = dir.file("data"), err = dir.file("err.txt");
+    const pid_t pid =
+        spawn_cli({"make-dataset", "--out", out, "--classes", "40", "--per-class", "2000", "--points", "1024"}, err);
+    const fs::path staging = out + ".tmp." + std::to_string(pid);
+    // Signalled while the first HDF5 file is being written.
+    REQUIRE(wait_until(pid, [&] {
+        std::error_code ec;
+        return fs::exists(staging / "ply_data_train0.h5", ec) && fs::file_size(staging / "ply_data_train0.h5", ec) > 0;
+    }));
+    kill(pid, sig);
+    expect_interrupted(reap(pid), sig, err);
+    CHECK_FALSE(fs::exists(staging));
+    CHECK_FALSE(fs::exists(out));
+    CHECK(leftovers(dir.path).empty());
+}
+
+TEST_CASE("InterruptCleanup tracks a path only while it lives", "[interrupt]") {
+    const int before = hls4pc::tracked_interrupt_paths();
+    {
+        hls4pc::InterruptCleanup a("/tmp/some.partial.1");
+        hls4pc::InterruptCleanup b;
+        b.track("relative.tmp.1");
+        CHECK(hls4pc::tracked_interrupt_paths() == before + 2);
+        b.release();
+        CHECK(hls4pc::tracked_interrupt_paths() == before + 1);
+        a.track("/tmp/other");  // replaces, not adds
+        CHECK(hls4pc::tracked_interrupt_paths() == before + 1);
+    }
+    CHECK(hls4pc::tracked_interrupt_paths() == before);
+}
