@@ -71,7 +71,7 @@ struct RemoveUnlessReleased {
 
 int run_calibrate_schedules(const CalibrateOptions& o) {
     if (!o.out.empty() || !o.model_file.empty())
-        throw InputError("--write-hw: writes schedules only; fit the resource model (--out, --model-file) in a "
+        throw InputError("--write-hw: writes schedules only; fit the resource model (--out, --resource-model) in a "
                          "separate `calibrate --csynth DIR` run");
     const std::string in = o.hw.empty() ? graph::default_hw_path() : o.hw;
     session::PipelineOptions before_opts;
@@ -399,14 +399,19 @@ void add_calibrate_command(CLI::App& parent, CommandRun& run) {
     CLI::App* cmd = parent.add_subcommand(
         "calibrate", "fit resource-model coefficients to Vivado HLS csynth.xml reports (one module each) or to measured "
         "post-synthesis utilisation (Vivado report_utilization -hierarchical, FINN post_synth_resources.json)");
-    cmd->add_option("--csynth", o->csynth, "directory searched recursively for csynth.xml / *_csynth.xml");
+    cmd->add_option("--csynth", o->csynth,
+                    "directory searched recursively for csynth.xml / *_csynth.xml (this, --utilization or "
+                    "--finn-json is required)");
     cmd->add_option("--utilization", o->utilization,
                     "a Vivado `report_utilization -hierarchical` text report (.rpt) of an exported design; its "
                     "stage_<ident>_U0 instances are the --hw graph's stages (repeatable)");
     cmd->add_option("--finn-json", o->finn_json,
                     "a FINN post_synth_resources.json; nodes map to stages by --map or the sidecar "
                     "<name>_params.yaml (repeatable)");
-    cmd->add_option("--model-file", o->model_file, "resource model to start from (default hw_config/resource_model.yaml)");
+    cmd->add_option("--resource-model", o->model_file,
+                    "resource model to start from (default hw_config/resource_model.yaml)");
+    // The option's old name, kept so scripts keep working; hidden from --help (group "").
+    CLI::Option* old_model = cmd->add_option("--model-file", o->model_file, "deprecated: --resource-model")->group("");
     cmd->add_option("--out", o->out, "write the updated resource model here");
     cmd->add_option("--write-hw", o->write_hw,
                     "instead of fitting resources: write a hw config (base: --hw) whose stages take their schedule "
@@ -417,7 +422,8 @@ void add_calibrate_command(CLI::App& parent, CommandRun& run) {
                                          "stage takes (repeatable)");
     cmd->add_option("--map", o->maps, "MODULE=STAGE: the stage a report's module, instance (name or path) or FINN "
                                       "node is (repeatable; with --write-hw, --utilization or --finn-json)");
-    cmd->callback([o, &run] {
+    cmd->callback([o, &run, old_model] {
+        if (old_model->count() > 0) spdlog::warn("calibrate: --model-file is deprecated, use --resource-model");
         run = [o] {
             const bool measured = !o->utilization.empty() || !o->finn_json.empty();
             if (o->csynth.empty() && !measured)

@@ -58,15 +58,24 @@ void add_crosscheck_command(CLI::App& parent, CommandRun& run) {
     CLI::App* cmd = parent.add_subcommand(
         "crosscheck",
         "compare stream dumps bit by bit: two files, or two dump directories (exit 0 identical, 1 different, 2 bad input)");
-    cmd->add_option("--expected", opts->expected, "dump of one stream from the golden model (hex, one word a line)");
-    cmd->add_option("--actual", opts->actual, "dump of the same stream from the implementation under test");
-    cmd->add_option("--lanes", opts->lanes, "lanes per word (one-stream mode)")->check(CLI::Range(1, 1 << 16));
-    cmd->add_option("--format", opts->format, "lane format, e.g. 'ap_fixed<8,1,AP_RND_ZERO,AP_WRAP>' (one-stream mode)");
-    cmd->add_option("--expected-dir", opts->expected_dir, "dump directory of the simulator (run --dump-dir)");
+    // Two modes, each with its own required options: CLI11 cannot mark them REQUIRED, the
+    // help text says so.
+    cmd->add_option("--expected", opts->expected,
+                    "dump of one stream from the golden model (hex, one word a line); one-stream mode: required");
+    cmd->add_option("--actual", opts->actual,
+                    "dump of the same stream from the implementation under test; one-stream mode: required");
+    cmd->add_option("--lanes", opts->lanes, "lanes per word; one-stream mode: required")->check(CLI::Range(1, 1 << 16));
+    cmd->add_option("--format", opts->format,
+                    "lane format, e.g. 'ap_fixed<8,1,AP_RND_ZERO,AP_WRAP>'; one-stream mode: required");
+    cmd->add_option("--expected-dir", opts->expected_dir,
+                    "dump directory of the simulator (run --dump-dir); directory mode: required");
     cmd->add_option("--actual-dir", opts->actual_dir,
-                    "dump directory of the implementation under test, laid out as the expected one");
+                    "dump directory of the implementation under test, laid out as the expected one; directory "
+                    "mode: required");
     cmd->add_flag("--require-all", opts->require_all, "directories: a stream missing on the actual side is a failure");
-    cmd->add_option("--show", opts->show, "how many mismatches to list per stream")->check(CLI::Range(0, 1000000));
+    cmd->add_option("--show", opts->show, "how many mismatches to list per stream")
+        ->check(CLI::Range(0, 1000000))
+        ->capture_default_str();
     cmd->add_flag("--json", opts->json, "print the comparison as JSON");
     cmd->callback([&run, opts] {
         run = [opts] {

@@ -86,14 +86,15 @@ void add_export_hls_command(CLI::App& parent, CommandRun& run) {
     CLI::App* cmd = parent.add_subcommand(
         "export-hls", "write weight/bias memories ([PE][SIMD][tile], [PE][NF]) as hex and C headers, and config.h");
     add_pipeline_options(cmd, o->pipeline);
-    auto* out = cmd->add_option("--out", o->out, "output directory (made whole or not at all)");
+    auto* out = cmd->add_option("--out", o->out, "output directory (made whole or not at all); this or --project is required");
     auto* project = cmd->add_option("--project", o->project,
                                     "write a whole HLS project of the library's kernels instead (top.cpp, glue, "
                                     "weights, testbench, run_csim.sh, run_hls.tcl; docs/export-hls.md)");
     out->excludes(project);
     cmd->add_option("--depths", o->depths, "--project: FIFO depths, auto (sized by a timing-only run) or min "
                                            "(the smallest that keep the throughput)")
-        ->check(CLI::IsMember({"auto", "min"}));
+        ->check(CLI::IsMember({"auto", "min"}))
+        ->capture_default_str();
     cmd->callback([o, &run] {
         run = [o] {
             if (o->out.empty() && o->project.empty()) throw InputError("export-hls: give --out DIR or --project DIR");

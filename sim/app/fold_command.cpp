@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/command.hpp"
+#include "app/cli_checks.hpp"
 #include "app/pipeline_options.hpp"
 #include "dse/fold.hpp"
 #include "report/resources_report.hpp"
@@ -206,7 +207,9 @@ void add_fold_command(CLI::App& parent, CommandRun& run) {
     auto o = std::make_shared<FoldCliOptions>();
     CLI::App* cmd = parent.add_subcommand(
         "fold", "choose PE/SIMD, ReLU lanes and kNN PEs for a target samples/s within a device budget");
-    cmd->add_option("--target-sps", o->target_sps, "target samples (frames) a second")->required();
+    cmd->add_option("--target-sps", o->target_sps, "target samples (frames) a second")
+        ->required()
+        ->check(positive_number());
     cmd->add_option("--model", o->pipeline.model, "model topology (default: the hw config's model)");
     cmd->add_option("--hw", o->pipeline.hw, "hardware config to fold (default: hw_config/zc706_pointmlp_lite.yaml)");
     add_schedule_options(cmd, o->pipeline);
@@ -214,7 +217,9 @@ void add_fold_command(CLI::App& parent, CommandRun& run) {
                     "a trained model's weights (HDF5): its formats decide where requant stages go, as in `run` "
                     "(default: the hw config's formats)");
     cmd->add_option("--device", o->device, "device name or part (default: the hw config's device)");
-    cmd->add_option("--max-util", o->max_util, "fraction of every device resource the folding may use (0.8)");
+    cmd->add_option("--max-util", o->max_util, "fraction of every device resource the folding may use")
+        ->check(fraction_up_to_1())
+        ->capture_default_str();
     cmd->add_option("--out", o->out, "write the folded hardware config (YAML) here");
     cmd->add_option("--report", o->report, "write the result as JSON here");
     cmd->add_option("--resource-model", o->pipeline.resource_model,
@@ -224,7 +229,7 @@ void add_fold_command(CLI::App& parent, CommandRun& run) {
                   "let fold move a layer's multipliers to DSPs (res_type dsp); default: keep the config's res_type");
     cmd->add_flag("--keep-ram-style", o->keep_ram_style,
                   "keep the config's ram_style per layer; default: fold chooses auto, block or distributed");
-    cmd->add_option("--max-steps", o->max_steps, "bottleneck steps at most (400)");
+    cmd->add_option("--max-steps", o->max_steps, "bottleneck steps at most")->capture_default_str();
     cmd->add_flag("--skip-connections", o->pipeline.skip_connections, "residual adds in every block");
     cmd->callback([o, &run] { run = [o] { return run_fold(*o); }; });
 }

@@ -55,7 +55,7 @@ int run_info(const InfoOptions& o) {
         return 0;
     }
     const auto* d = graph::find_stage_kind(o.kind);
-    if (!d) throw_bad_value("info KIND", o.kind, "one of " + graph::stage_kind_names());
+    if (!d) throw_bad_value("info KIND", o.kind, "one of " + graph::stage_kind_names() + graph::stage_kind_hint(o.kind));
     if (o.markdown) {
         std::cout << stages::kind_info_markdown(*d);
         return 0;

@@ -3,15 +3,51 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 
 #include "app/command.hpp"
+#include "util/did_you_mean.hpp"
 #include "util/error.hpp"
 #include "util/interrupt_cleanup.hpp"
 
 // libsystemc (linked for the timed pipeline) references sc_main; the CLI has its own main.
 extern "C" int sc_main(int, char**) { return 0; }
+
+namespace {
+
+// CLI11 reports a misspelt option as "The following arguments were not expected"; name the
+// first unknown `--option` of the command line and the option it is likely a typo of.
+std::string unknown_option_message(const CLI::App& app, int argc, char** argv) {
+    const CLI::App* sub = nullptr;
+    std::vector<std::string> known;
+    auto add_names = [&known](const CLI::App* a) {
+        for (const CLI::Option* opt : a->get_options()) {
+            for (const auto& l : opt->get_lnames()) known.push_back("--" + l);
+            for (const auto& s : opt->get_snames()) known.push_back("-" + s);
+        }
+    };
+    add_names(&app);
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        if (!sub && !a.empty() && a[0] != '-') {
+            for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; }))
+                if (c->get_name() == a) sub = c;
+            if (sub) add_names(sub);
+            continue;
+        }
+        if (a.rfind("--", 0) != 0 || a.size() < 3) continue;
+        a = a.substr(0, a.find('='));
+        if (std::find(known.begin(), known.end(), a) != known.end()) continue;
+        const std::string where = sub ? "hls4pc-sim " + sub->get_name() : std::string("hls4pc-sim");
+        return where + ": unknown option '" + a + "'" + hls4pc::did_you_mean(a, known) + " (see '" + where +
+               " --help')";
+    }
+    return "";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);  // stdout is for results
@@ -55,6 +91,11 @@ int main(int argc, char** argv) {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {
         return app.exit(e);
+    } catch (const CLI::ExtrasError& e) {
+        const std::string m = unknown_option_message(app, argc, argv);
+        if (m.empty()) app.exit(e);
+        else std::cerr << m << "\n";
+        return 2;
     } catch (const CLI::ParseError& e) {
         app.exit(e);  // prints the message (and usage) to stderr
         return 2;

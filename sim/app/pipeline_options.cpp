@@ -24,7 +24,8 @@ void add_pipeline_options(CLI::App* cmd, session::PipelineOptions& o) {
                     "trained weights (HDF5, docs/weights-format.md); default: for PointMLP-Lite on the bundled "
                     "data/procedural40 the weights trained on it, otherwise seeded random (--weight-seed), which "
                     "classify real data at chance");
-    cmd->add_option("--weight-seed", o.weight_seed, "seed of the random weights used when no weights file is given");
+    cmd->add_option("--weight-seed", o.weight_seed, "seed of the random weights used when no weights file is given")
+        ->capture_default_str();
     cmd->add_option("--resource-model", o.resource_model, "resource coefficients (default hw_config/resource_model.yaml)");
     cmd->add_option("--devices", o.devices, "device table (default hw_config/devices.yaml)");
     add_schedule_options(cmd, o);

@@ -157,16 +157,19 @@ void add_run_command(CLI::App& parent, CommandRun& run) {
                     "data/procedural40");
     cmd->add_flag("--synthetic", o->run.synthetic, "synthetic clouds instead of a data set (no labels)");
     cmd->add_option("--frames", o->run.frames, "clouds simulated in SystemC, back to back (the first of the data)")
-        ->check(CLI::Range(1, 1 << 20));
-    cmd->add_option("--limit", o->run.limit, "use only N clouds of the data set (which: --pick)");
+        ->check(CLI::Range(1, 1 << 20))
+        ->capture_default_str();
+    cmd->add_option("--limit", o->run.limit, "use only N clouds of the data set (which: --pick; 0: all)")
+        ->capture_default_str();
     cmd->add_option("--pick", o->run.pick,
                     "which clouds --limit takes: first (the first N; the real test files are sorted by class), "
                     "stride (evenly spread), random (seeded by --pick-seed) or balanced (the classes in turn)")
         ->capture_default_str();
     cmd->add_option("--pick-seed", o->run.pick_seed, "seed of --pick random")->capture_default_str();
-    cmd->add_option("--selection", o->run.selection, "points of a cloud: first (the first N) or random (a seeded subsample)");
-    cmd->add_option("--subsample-seed", o->run.subsample_seed, "seed of --selection random");
-    cmd->add_option("--data-seed", o->run.data_seed, "seed of the synthetic clouds");
+    cmd->add_option("--selection", o->run.selection, "points of a cloud: first (the first N) or random (a seeded subsample)")
+        ->capture_default_str();
+    cmd->add_option("--subsample-seed", o->run.subsample_seed, "seed of --selection random")->capture_default_str();
+    cmd->add_option("--data-seed", o->run.data_seed, "seed of the synthetic clouds")->capture_default_str();
     cmd->add_flag("--functional", o->run.functional, "bit-exact outputs only, no SystemC timing (fast)");
     cmd->add_flag("--float", o->run.float_only, "the float reference alone (e.g. the authors' Elite weights)");
     cmd->add_flag("--no-float", o->run.no_float, "skip the float reference beside the fixed-point run");
@@ -178,8 +181,10 @@ void add_run_command(CLI::App& parent, CommandRun& run) {
     cmd->add_option("--sweep-csv", o->sweep_csv, "write the precision sweep as CSV");
     cmd->add_option("--sweep-svg", o->sweep_svg, "write the precision sweep as an SVG chart");
     cmd->add_option("--confusion", o->confusion, "write the confusion matrix as CSV");
-    cmd->add_option("--compare-frames", o->run.compare_frames, "frames for the per-layer fixed-vs-float errors");
-    cmd->add_option("--threads", o->run.threads, "worker threads of the accuracy run")->check(CLI::Range(1, 256));
+    cmd->add_option("--compare-frames", o->run.compare_frames, "frames for the per-layer fixed-vs-float errors")
+        ->capture_default_str();
+    cmd->add_option("--threads", o->run.threads, "worker threads of the accuracy run (default: one a core)")
+        ->check(CLI::Range(1, 256));
     cmd->add_option("--report", o->report, "write the JSON report (docs/run-report.md) to this file");
     cmd->add_option("--dump-dir", o->dump_dir, "write every stream of the first --frames frames as hex dumps: DIR/<frame>/<index>_<stage>_<port>.hex "
                     "and DIR/manifest.json (docs/crosscheck.md)");
@@ -190,7 +195,8 @@ void add_run_command(CLI::App& parent, CommandRun& run) {
                     "--hw, fifo.depths: the min depths, reduced together; the run's depths with --no-fifo-search); "
                     "docs/pipeline.md");
     cmd->add_option("--max-cycles", o->run.max_cycles, "stop the simulation after this many cycles (0: automatic)")
-        ->check(CLI::Range(std::uint64_t(0), std::uint64_t(1) << 50));
+        ->check(CLI::Range(std::uint64_t(0), std::uint64_t(1) << 50))
+        ->capture_default_str();
     cmd->callback([o, &run] {
         run = [o] { return run_pipeline(*o); };
     });

@@ -55,7 +55,8 @@ ChosenVariant choose(const StageOptions& o) {
                                          v.variant + ")");
                     return {k, &v};
                 }
-    throw_bad_value("stage KIND", o.kind, "one of " + graph::stage_kind_names() + " (see 'hls4pc-sim stage --list')");
+    throw_bad_value("stage KIND", o.kind,
+                    "one of " + graph::stage_kind_names() + " (see 'hls4pc-sim stage --list')" + graph::stage_kind_hint(o.kind));
 }
 
 void require_path(const std::string& value, const char* flag, const std::string& kind) {

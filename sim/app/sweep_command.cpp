@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/command.hpp"
+#include "app/cli_checks.hpp"
 #include "app/pipeline_options.hpp"
 #include "dse/parameter_space.hpp"
 #include "dse/sweep.hpp"
@@ -100,16 +101,20 @@ void add_sweep_command(CLI::App& parent, CommandRun& run) {
     CLI::App* cmd = parent.add_subcommand("sweep", "estimate every config of a parameter space (docs/sweep.md)");
     cmd->add_option("--model", o->pipeline.model, "model topology (default: the hw config's model)");
     cmd->add_option("--hw", o->pipeline.hw, "base hardware config (default: hw_config/zc706_pointmlp_lite.yaml)");
-    cmd->add_option("--set", o->sets, "PATH=V1,V2,... a swept parameter (repeatable: the cross product)");
+    cmd->add_option("--set", o->sets,
+                    "PATH=V1,V2,... a swept parameter (repeatable: the cross product; this or --grid is required); a "
+                    "value may be a range "
+                    "A..B, A..B:S (step S) or A..B:xF (times F), e.g. pe=1,2,4..64:x2");
     cmd->add_option("--grid", o->grid, "grid file (YAML: set: {path: [values]} and/or points: [{path: value}])");
     cmd->add_flag("--timed", o->timed, "also run each config through the SystemC timing-only simulation");
-    cmd->add_option("--frames", o->frames, "--timed: frames a simulation (default 3)");
+    cmd->add_option("--frames", o->frames, "--timed: frames a simulation")->capture_default_str();
     cmd->add_option("--out", o->out, "CSV, one row a config (default: CSV on stdout)");
     cmd->add_option("--json", o->json, "the rows as JSON");
     cmd->add_option("--pareto-svg", o->pareto_svg, "samples/s vs LUT and vs BRAM18, Pareto front marked");
     cmd->add_option("--shard", o->shard, "i/n: only configs with index % n == i (merge with sweep-merge)");
     cmd->add_option("--device", o->device, "device of the resource estimate (default: the hw config's)");
-    cmd->add_option("--safe-fraction", o->safe_fraction, "fits_safe threshold (default: the resource model's)");
+    cmd->add_option("--safe-fraction", o->safe_fraction, "fits_safe threshold (default: the resource model's)")
+        ->check(fraction_up_to_1());
     cmd->add_option("--resource-model", o->pipeline.resource_model, "resource coefficients (default hw_config/resource_model.yaml)");
     cmd->add_option("--devices", o->pipeline.devices, "device table (default hw_config/devices.yaml)");
     cmd->add_flag("--skip-connections", o->pipeline.skip_connections, "residual adds in every block");

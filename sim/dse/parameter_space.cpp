@@ -5,6 +5,7 @@
 #include <set>
 
 #include "io/yaml_config.hpp"
+#include "util/did_you_mean.hpp"
 #include "util/error.hpp"
 
 namespace hls4pc::dse {
@@ -18,8 +19,8 @@ const char* kPathsExpected =
 
 std::string where(const std::string& path) { return "parameter '" + path + "'"; }
 
-[[noreturn]] void bad_path(const std::string& path, const std::string& why) {
-    throw InputError(where(path) + ": " + why + "; expected " + kPathsExpected);
+[[noreturn]] void bad_path(const std::string& path, const std::string& why, const std::string& hint = "") {
+    throw InputError(where(path) + ": " + why + hint + "; expected " + kPathsExpected);
 }
 
 std::string trim(const std::string& s) {
@@ -87,11 +88,13 @@ Parsed parse_path(const std::string& path) {
         return {Parsed::Latency, key, field};
     }
     const auto dot = path.rfind('.');
-    if (dot == std::string::npos || dot == 0) bad_path(path, "unknown parameter");
+    static const std::vector<std::string> kFixedPaths = {"clock_mhz", "knn.pes", "fifo.default_depth", "schedule",
+                                                         "hls_tool"};
+    if (dot == std::string::npos || dot == 0) bad_path(path, "unknown parameter", did_you_mean(path, kFixedPaths));
     const std::string layer = path.substr(0, dot), field = path.substr(dot + 1);
-    if (layer == "knn" || layer == "fifo") bad_path(path, "unknown parameter");
+    if (layer == "knn" || layer == "fifo") bad_path(path, "unknown parameter", did_you_mean(path, kFixedPaths));
     if (std::find(kLayerFields.begin(), kLayerFields.end(), field) == kLayerFields.end())
-        bad_path(path, "unknown layer field '" + field + "'");
+        bad_path(path, "unknown layer field '" + field + "'", did_you_mean(field, kLayerFields, layer + "."));
     if (layer.find('*') != std::string::npos && layer != "*" &&
         (layer.size() < 3 || layer.compare(layer.size() - 2, 2, ".*") != 0 ||
          layer.substr(0, layer.size() - 2).find('*') != std::string::npos))
@@ -201,6 +204,41 @@ void apply(graph::HwSpec& hw, const std::string& path, const std::string& value,
     for (const auto& p : expand_path(path, layers)) apply_parsed(hw, parse_path(p), path, value);  // errors name `path`
 }
 
+namespace {
+
+bool all_digits(const std::string& s) {
+    return !s.empty() && s.size() <= 9 && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
+// "4..64:x2" -> 4, 8, 16, 32, 64; `item` is not a range (a plain value) -> {item}.
+std::vector<std::string> expand_range(const std::string& spec, const std::string& item) {
+    const auto dots = item.find("..");
+    // Only what starts with a digit: a value such as a path "../x.yaml" is not a range.
+    if (dots == std::string::npos || !std::isdigit((unsigned char)item[0])) return {item};
+    const auto colon = item.find(':', dots);
+    const std::string lo = item.substr(0, dots);
+    const std::string hi = item.substr(dots + 2, colon == std::string::npos ? std::string::npos : colon - dots - 2);
+    std::string step = colon == std::string::npos ? "1" : item.substr(colon + 1);
+    const bool times = !step.empty() && step[0] == 'x';
+    if (!step.empty() && (step[0] == 'x' || step[0] == '+')) step.erase(0, 1);
+    const std::string where = "--set '" + spec + "'";
+    const std::string expected = "A..B, A..B:S (every S-th) or A..B:xF (times F), with integers 0 <= A <= B";
+    if (!all_digits(lo) || !all_digits(hi) || !all_digits(step)) throw_bad_value(where, item, expected);
+    const long long a = std::stoll(lo), b = std::stoll(hi), s = std::stoll(step);
+    if (a > b) throw_bad_value(where, item, expected + " (here A > B)");
+    if (times ? (s < 2 || a < 1) : s < 1)
+        throw_bad_value(where, item, times ? "a factor F >= 2 and A >= 1 in A..B:xF" : "a step S >= 1 in A..B:S");
+    constexpr std::size_t kMaxValues = 10000;  // a typo (1..1000000) should not start a year-long sweep
+    std::vector<std::string> out;
+    for (long long v = a; v <= b; v = times ? v * s : v + s) {
+        if (out.size() == kMaxValues) throw_bad_value(where, item, "a range of at most 10000 values");
+        out.push_back(std::to_string(v));
+    }
+    return out;
+}
+
+}  // namespace
+
 Axis parse_set(const std::string& spec) {
     const auto eq = spec.find('=');
     if (eq == std::string::npos)
@@ -214,7 +252,7 @@ Axis parse_set(const std::string& spec) {
         const auto comma = values.find(',', start);
         const std::string v = trim(values.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
         if (v.empty()) throw InputError("--set '" + spec + "': an empty value; expected PATH=V1,V2,...");
-        a.values.push_back(v);
+        for (auto& e : expand_range(spec, v)) a.values.push_back(std::move(e));
         if (comma == std::string::npos) break;
         start = comma + 1;
     }

@@ -53,7 +53,9 @@ struct Axis {
     std::vector<std::string> values;
 };
 
-// "PATH=V1,V2,..." (values trimmed, none empty) -> an axis. InputError on a malformed spec.
+// "PATH=V1,V2,..." (values trimmed, none empty) -> an axis. A value may be an integer range:
+// "A..B" (every integer), "A..B:S" (every S-th from A), "A..B:xF" (A, A*F, ... up to B), so
+// "pe=1,2,4..64:x2" is 1, 2, 4, 8, 16, 32, 64. InputError on a malformed spec.
 Axis parse_set(const std::string& spec);
 
 // A set of configs: the listed `points` (each sets some of the columns) crossed with the

@@ -6,6 +6,8 @@
 
 #include "fixed/library_modes.hpp"
 #include "fixed/quantize.hpp"
+#include "kernels/arith_common.hpp"
+#include "util/did_you_mean.hpp"
 #include "util/error.hpp"
 
 namespace hls4pc::graph {
@@ -105,6 +107,9 @@ private:
     std::pair<Stream, Stream> grouper(const Stream& xyz, const Stream& features, const ModelStageSpec& st, int width);
 
     void finish_checks();
+    // A PE/SIMD/relu_simd of the hw config that does not divide its channels: named with its
+    // file and field, and the values that would.
+    void check_lanes(const std::string& layer, const char* key, int lanes, int channels, const char* what) const;
 
     const ModelSpec& m_;
     const HwSpec& h_;
@@ -122,6 +127,8 @@ Stream Builder::mvau(const Stream& in_stream, const std::string& layer, int out_
     kernels::MvauConfig c = variant == kernels::MvauVariant::Fc
                                 ? kernels::MvauConfig::fc(in_stream.channels, out_channels, f.pe, f.simd)
                                 : kernels::MvauConfig::conv(in_stream.channels, out_channels, f.pe, f.simd);
+    check_lanes(layer, "pe", f.pe, out_channels, "output");
+    check_lanes(layer, "simd", f.simd, in_stream.channels, "input");
     c.validate(layer);
     const std::string where = h_.file + ": layer '" + layer + "'";
     if (f.formats.input && f.formats.input->str() != in_stream.format.str())
@@ -237,6 +244,7 @@ Stream Builder::requant(const Stream& acc, const std::string& layer, const fx::F
 Stream Builder::relu(const Stream& s, const std::string& layer, const std::string& name) {
     const LayerFolding& f = h_.has_layer(layer) || h_.has_layer("default") ? h_.folding(layer) : LayerFolding{};
     const int lanes = f.relu_simd > 0 ? f.relu_simd : s.lanes;
+    if (f.relu_simd > 0) check_lanes(layer, "relu_simd", f.relu_simd, s.channels, "");
     kernels::ReluConfig c;
     c.channels = s.channels;
     c.simd = lanes;
@@ -308,6 +316,15 @@ std::pair<Stream, Stream> Builder::grouper(const Stream& xyz, const Stream& feat
             Stream{id, 1, 2 * width, f.format, 2 * width, (std::uint64_t)c.G * c.S}};
 }
 
+void Builder::check_lanes(const std::string& layer, const char* key, int lanes, int channels,
+                          const char* what) const {
+    if (lanes > 0 && channels > 0 && channels % lanes == 0) return;
+    const std::string field = "layers." + (h_.has_layer(layer) ? layer : std::string("default")) + "." + key;
+    throw InputError(h_.file + ": field '" + field + "': got '" + std::to_string(lanes) + "', expected a divisor of the " +
+                     std::to_string(channels) + " " + what + (*what ? " " : "") + "channels of layer '" + layer +
+                     "': " + kernels::divisors_text(channels));
+}
+
 void Builder::finish_checks() {
     if (o_.weights_file)
         for (const auto& [layer, l] : o_.weights_file->layers)
@@ -317,7 +334,9 @@ void Builder::finish_checks() {
     for (const auto& [layer, f] : h_.layers)
         if (layer != "default" && !layers_seen_.count(layer))
             throw InputError(h_.file + ": field 'layers." + layer + "': no layer of that name in model '" + m_.name +
-                             "' (" + m_.file + ")");
+                             "' (" + m_.file + ")" +
+                             did_you_mean(layer, std::vector<std::string>(layers_seen_.begin(), layers_seen_.end()),
+                                          "layers."));
     for (const auto& [key, l] : h_.latency) {
         bool found = false;
         for (const auto& s : g_.stages) found = found || s.name == key || s.kind() == key;

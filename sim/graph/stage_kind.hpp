@@ -101,6 +101,8 @@ const StageKindDescriptor* find_stage_kind(const std::string& name);
 const StageKindDescriptor& stage_kind(const std::string& name);
 // The canonical names, ", "-joined (error messages).
 std::string stage_kind_names();
+// "; did you mean 'mvau'?" for a near miss of a kind's name (or an old name), else "".
+std::string stage_kind_hint(const std::string& typed);
 // Whether `params` lists `key`: by name, or a group "Input{Precision,IntPrecision}" standing
 // for each of its spellings. A reader that asks for a key its kind does not document is a
 // descriptor out of date (`stage` and calibrate check after each read).

@@ -3,9 +3,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 
 #include <yaml-cpp/depthguard.h>
 
+#include "util/did_you_mean.hpp"
 #include "util/error.hpp"
 
 namespace hls4pc::io {
@@ -13,6 +16,12 @@ namespace hls4pc::io {
 namespace {
 std::string join_path(const std::string& path, const std::string& key) {
     return path.empty() ? key : path + "." + key;
+}
+// A bound as a person writes it ("1", "0.5", "1e+12"), not std::to_string's "1.000000".
+std::string bound_text(double v) {
+    std::ostringstream o;
+    o << std::setprecision(15) << v;
+    return o.str();
 }
 }  // namespace
 
@@ -209,7 +218,7 @@ double ConfigNode::number(const std::string& key, double fallback, double lo, do
         return fallback;
     }
     YAML::Node n = lookup(key);
-    const std::string range = "a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    const std::string range = "a number in [" + bound_text(lo) + ", " + bound_text(hi) + "]";
     if (!n.IsScalar()) fail(key, "(not a single value)", range);
     double v = 0;
     try {
@@ -299,7 +308,10 @@ void ConfigNode::reject_unknown_keys() const {
     if (!node_.IsMap()) return;
     for (const auto& kv : node_) {
         const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "(not a single value)";
-        if (!read_->count(k)) throw InputError(where(k) + ": unknown field (misspelt?)");
+        if (read_->count(k)) continue;
+        const std::string hint =
+            did_you_mean(k, std::vector<std::string>(read_->begin(), read_->end()), path_.empty() ? "" : path_ + ".");
+        throw InputError(where(k) + ": unknown field" + (hint.empty() ? " (misspelt?)" : hint));
     }
 }
 

@@ -23,7 +23,19 @@ inline std::string layer_prefix(const std::string& layer) {
     return layer.empty() ? std::string() : "layer '" + layer + "': ";
 }
 
-// Throws "<layer>PECount 3 does not divide OFMChannels 64" unless divisor > 0, value > 0 and
+// "1, 2, 4, 8, 16, 32, 64": what a PE or SIMD of `value` channels may be (the first 24,
+// then "..., <value>").
+inline std::string divisors_text(long long value) {
+    std::string s;
+    int shown = 0;
+    long long last = 0;
+    for (long long d = 1; d <= value && shown < 24; ++d)
+        if (value % d == 0) s += (shown++ ? ", " : "") + std::to_string(last = d);
+    if (value > 0 && last != value) s += ", ..., " + std::to_string(value);
+    return s;
+}
+
+// Throws "<layer>PECount 3 does not divide OFMChannels 64 (valid: 1, 2, ...)" unless divisor > 0, value > 0 and
 // divisor divides value.
 inline void check_divides(const std::string& layer, const char* divisor_key, long long divisor,
                           const char* value_key, long long value) {
@@ -35,7 +47,8 @@ inline void check_divides(const std::string& layer, const char* divisor_key, lon
                          " must be a positive integer");
     if (value % divisor != 0)
         throw InputError(layer_prefix(layer) + divisor_key + " " + std::to_string(divisor) +
-                         " does not divide " + value_key + " " + std::to_string(value));
+                         " does not divide " + value_key + " " + std::to_string(value) + " (valid: " +
+                         divisors_text(value) + ")");
 }
 
 // Throws unless every raw of `values` is a raw of `format` (a caller handing a kernel raws

@@ -2,6 +2,8 @@
 // required (the data file is the only place it lives) and every unknown field is refused.
 #include <algorithm>
 #include <cctype>
+#include <iomanip>
+#include <sstream>
 #include <limits>
 
 #include "io/yaml_config.hpp"
@@ -15,9 +17,16 @@ namespace {
 
 constexpr double kBig = 1e12;
 
+// A bound as a person writes it ("1", "0.5", "1e+12"), not std::to_string's "1.000000".
+std::string bound_text(double v) {
+    std::ostringstream o;
+    o << std::setprecision(15) << v;
+    return o.str();
+}
+
 double req(io::ConfigNode& n, const std::string& key, double lo = 0, double hi = kBig) {
     if (!n.has(key)) {
-        std::string range = "a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+        std::string range = "a number in [" + bound_text(lo) + ", " + bound_text(hi) + "]";
         throw InputError(n.where(key) + ": missing (required, " + range + ")");
     }
     return n.number(key, 0, lo, hi);

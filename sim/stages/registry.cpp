@@ -6,6 +6,7 @@
 
 #include "graph/stage_kind.hpp"
 #include "stages/stage_command.hpp"
+#include "util/did_you_mean.hpp"
 
 namespace hls4pc::graph {
 
@@ -64,6 +65,16 @@ const StageKindDescriptor* find_stage_kind(const std::string& name) {
 const StageKindDescriptor& stage_kind(const std::string& name) {
     if (const auto* k = find_stage_kind(name)) return *k;
     throw std::logic_error("no stage kind '" + name + "' (known: " + stage_kind_names() + ")");
+}
+
+std::string stage_kind_hint(const std::string& typed) {
+    std::vector<std::string> names;
+    for (const auto* k : all_stage_kinds()) {
+        names.push_back(k->name);
+        if (k->stage_command)
+            for (const auto& v : *k->stage_command) names.insert(names.end(), v.old_names.begin(), v.old_names.end());
+    }
+    return did_you_mean(typed, names);
 }
 
 std::string stage_kind_names() {

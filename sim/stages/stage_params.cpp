@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "util/did_you_mean.hpp"
 #include "util/error.hpp"
 
 namespace hls4pc::stages {
@@ -139,7 +140,13 @@ void StageParams::reject_unknown_keys() const {
         if (!read_.count(it.key())) unknown += (unknown.empty() ? "'" : ", '") + it.key() + "'";
     if (unknown.empty()) return;
     for (const auto& k : read_) known += (known.empty() ? "" : ", ") + k;
-    throw InputError(file_ + ": unknown key(s) " + unknown + "; this kind takes: " + known);
+    std::string hint;
+    for (auto it = object_.begin(); it != object_.end() && hint.empty(); ++it) {
+        if (read_.count(it.key())) continue;
+        const std::string n = nearest_name(it.key(), std::vector<std::string>(read_.begin(), read_.end()));
+        if (!n.empty()) hint = "; did you mean '" + n + "' for '" + it.key() + "'?";
+    }
+    throw InputError(file_ + ": unknown key(s) " + unknown + "; this kind takes: " + known + hint);
 }
 
 void StageParams::require_divides(const std::string& divisor_key, int divisor, const std::string& value_key,

@@ -192,9 +192,15 @@ TEST_CASE("calibrate CLI: reports made from known coefficients are fitted back t
     CHECK(changed == 10);
 
     // Without --out nothing is written; a second fit from the fitted file changes nothing material.
-    r = testsupport::run_cli("calibrate --csynth " + d.path.string() + " --model-file " + out);
+    r = testsupport::run_cli("calibrate --csynth " + d.path.string() + " --resource-model " + out);
     REQUIRE(r.exit_code == 0);
     CHECK_THAT(r.out, Contains("--out FILE"));
+    // The option's old name still works, with a warning, and is not in --help.
+    r = testsupport::run_cli("calibrate --csynth " + d.path.string() + " --model-file " + out);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.err, Contains("--model-file is deprecated, use --resource-model"));
+    r = testsupport::run_cli("calibrate --help");
+    CHECK_THAT(r.out, Contains("--resource-model") && !Contains("--model-file"));
 }
 
 TEST_CASE("calibrate: the csynth reader takes Vitis HLS's <DSP> and needs LUT, FF and BRAM_18K",

@@ -122,7 +122,8 @@ TEST_CASE("run and estimate: bad input exits 2 naming the file, and writes nothi
                                         << "/hw_config/zc706_pointmlp_lite.yaml\nlayers:\n  s1.transfer: {pe: 3}\n";
     r = run_cli("estimate --hw " + dir.file("bad.yaml"));
     CHECK(r.exit_code == 2);
-    CHECK_THAT(r.err, Contains("s1.transfer") && Contains("PECount 3"));
+    CHECK_THAT(r.err, Contains(dir.file("bad.yaml") + ": field 'layers.s1.transfer.pe': got '3'") &&
+                          Contains("channels of layer 's1.transfer': 1, 2, 4, 8, 16"));
     r = run_cli("run --synthetic --frames 0");
     CHECK(r.exit_code == 2);
     // A FIFO configured too shallow for the grouper's bursts slows the run, it does not hang it;

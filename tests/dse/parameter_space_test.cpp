@@ -194,9 +194,29 @@ TEST_CASE("dse: --set parsing", "[dse]") {
     CHECK_THAT(error_of([] { dse::parse_set("=1,2"); }), Contains("empty path"));
     CHECK_THAT(error_of([] { dse::parse_set("embed.pe=1,,2"); }), Contains("an empty value"));
     CHECK_THAT(error_of([] { dse::parse_set("embed.pe="); }), Contains("an empty value"));
-    CHECK_THAT(error_of([] { dse::parse_set("embed.pee=1"); }), Contains("parameter 'embed.pee'"));
+    CHECK_THAT(error_of([] { dse::parse_set("embed.pee=1"); }),
+               Contains("parameter 'embed.pee'") && Contains("did you mean 'embed.pe'?"));
+    CHECK_THAT(error_of([] { dse::parse_set("knn.pe=1"); }), Contains("did you mean 'knn.pes'?"));
     CHECK_THAT(error_of([] { dse::make_space("", {"embed.pe=1", "embed.pe=2"}); }),
                Contains("parameter 'embed.pe'") && Contains("given twice"));
+}
+
+TEST_CASE("dse: --set ranges A..B, A..B:S, A..B:xF", "[dse]") {
+    using V = std::vector<std::string>;
+    CHECK(dse::parse_set("knn.pes=1..8").values == V{"1", "2", "3", "4", "5", "6", "7", "8"});
+    CHECK(dse::parse_set("embed.pe=1,2,4..64:x2").values == V{"1", "2", "4", "8", "16", "32", "64"});
+    CHECK(dse::parse_set("embed.pe=1..10:4").values == V{"1", "5", "9"});
+    CHECK(dse::parse_set("embed.pe=3..20:x3").values == V{"3", "9"});
+    CHECK(dse::parse_set("embed.pe=2..10:+4").values == V{"2", "6", "10"});
+    CHECK(dse::parse_set("embed.pe=5..5").values == V{"5"});
+    CHECK(dse::parse_set("embed.pe=fold,2..3").values == V{"fold", "2", "3"});
+    CHECK_THAT(error_of([] { dse::parse_set("embed.pe=8..1"); }),
+               Contains("--set 'embed.pe=8..1': got '8..1'") && Contains("A > B"));
+    CHECK_THAT(error_of([] { dse::parse_set("embed.pe=1..8:x1"); }), Contains("got '1..8:x1'") && Contains("F >= 2"));
+    CHECK_THAT(error_of([] { dse::parse_set("embed.pe=0..8:x2"); }), Contains("A >= 1"));
+    CHECK_THAT(error_of([] { dse::parse_set("embed.pe=1..8:0"); }), Contains("a step S >= 1"));
+    CHECK_THAT(error_of([] { dse::parse_set("embed.pe=1..x"); }), Contains("got '1..x'") && Contains("A..B:xF"));
+    CHECK_THAT(error_of([] { dse::parse_set("embed.pe=1..100000"); }), Contains("at most 10000 values"));
 }
 
 TEST_CASE("dse: the cross product's size and order (first axis slowest)", "[dse]") {

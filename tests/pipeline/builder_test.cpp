@@ -80,13 +80,16 @@ TEST_CASE("builder errors name the layer and the values", "[pipeline][builder]")
     using Catch::Matchers::Contains;
     // PE must divide C_out (s1.transfer: 16 -> 16 channels).
     CHECK_THAT(build_error(model, testsupport::tiny_hw_yaml("  s1.transfer: {pe: 3, simd: 2}\n")),
-               Contains("s1.transfer") && Contains("PECount 3") && Contains("OFMChannels 16"));
+               Contains("hw.yaml: field 'layers.s1.transfer.pe': got '3', expected a divisor of the 16 output "
+                        "channels of layer 's1.transfer': 1, 2, 4, 8, 16"));
     // SIMD must divide C_in (s1.transfer reads 2 x 8 = 16 channels).
     CHECK_THAT(build_error(model, testsupport::tiny_hw_yaml("  s1.transfer: {pe: 2, simd: 5}\n")),
-               Contains("s1.transfer") && Contains("SIMDWidth 5") && Contains("16"));
+               Contains("field 'layers.s1.transfer.simd': got '5'") && Contains("16 input channels") &&
+                   Contains(": 1, 2, 4, 8, 16"));
     // A folding for a layer the model does not have (a typo) is not silently ignored.
     CHECK_THAT(build_error(model, testsupport::tiny_hw_yaml("  s1.transfr: {pe: 2, simd: 2}\n")),
-               Contains("layers.s1.transfr") && Contains("no layer of that name"));
+               Contains("layers.s1.transfr") && Contains("no layer of that name") &&
+                   Contains("did you mean 'layers.s1.transfer'?"));
     // A layer input format that is not the stream's format cannot hold the data as sent.
     CHECK_THAT(build_error(model, testsupport::tiny_hw_yaml(
                                       "  s1.transfer: {pe: 2, simd: 2, formats: {input: \"ap_fixed<8,5>\"}}\n")),
