@@ -14,6 +14,7 @@ add_library(hls4pc-fuzzlib STATIC
   ${CMAKE_SOURCE_DIR}/sim/fixed/packed_stream.cpp
   ${CMAKE_SOURCE_DIR}/sim/fixed/hex_dump.cpp
   ${CMAKE_SOURCE_DIR}/sim/util/atomic_file.cpp
+  ${CMAKE_SOURCE_DIR}/sim/util/interrupt_cleanup.cpp
   ${CMAKE_SOURCE_DIR}/sim/io/yaml_config.cpp
   ${CMAKE_SOURCE_DIR}/sim/io/dataset.cpp
   ${CMAKE_SOURCE_DIR}/sim/io/hdf5_errors.cpp
