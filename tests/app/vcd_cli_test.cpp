@@ -11,6 +11,7 @@
 #include "support/run_cli.hpp"
 #include "support/scratch.hpp"
 #include "support/vcd_check.hpp"
+#include "support/vcd_round_trip.hpp"
 
 using testsupport::run_cli;
 using testsupport::ScratchDir;
@@ -49,17 +50,7 @@ void check_round_trip(const std::string& path, const vcd::Trace& t, const Scratc
              ".ci/install-deps.sh installs it)");
         return;
     }
-    std::string log;
-    const std::string back = vcd::fst_round_trip(path, dir.file("round-trip"), log);
-    INFO(log);
-    REQUIRE(!back.empty());
-    std::vector<std::string> errors;
-    const vcd::Trace r = vcd::parse(back, errors, false);
-    CHECK(vcd::errors_text(errors) == "");
-    CHECK(vcd::errors_text(vcd::compare(t, r)) == "");
-    CHECK(r.version == t.version);
-    CHECK(r.date == t.date);
-    if (clock) CHECK(vcd::check_clock(r, "pipeline.clk") == "");
+    testsupport::check_gtkwave_round_trip(path, t, dir.file("round-trip"), clock);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "support/scratch.hpp"
 #include "support/vcd_check.hpp"
+#include "support/vcd_round_trip.hpp"
 #include "systemc/sim_result.hpp"
 #include "trace/vcd_writer.hpp"
 
@@ -183,16 +184,6 @@ TEST_CASE("VcdWriter: GTKWave's vcd2fst reads the trace, fst2vcd gives the same 
         const std::string path = dir.file(clock ? "clocked.vcd" : "plain.vcd");
         w.write(path);
         const vcd::Trace t = strict(vcd::read_file(path));
-        std::string log;
-        const std::string back = vcd::fst_round_trip(path, dir.file(clock ? "clocked" : "plain"), log);
-        INFO(log);
-        REQUIRE(!back.empty());
-        std::vector<std::string> errors;
-        const vcd::Trace r = vcd::parse(back, errors, false);
-        CHECK(vcd::errors_text(errors) == "");
-        CHECK(vcd::errors_text(vcd::compare(t, r)) == "");
-        CHECK(r.version == t.version);
-        CHECK(r.date == t.date);
-        if (clock) CHECK(vcd::check_clock(r, "pipeline.clk") == "");
+        testsupport::check_gtkwave_round_trip(path, t, dir.file(clock ? "clocked" : "plain"), clock);
     }
 }
