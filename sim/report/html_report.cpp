@@ -9,6 +9,7 @@
 #include "report/html_markup.hpp"
 #include "report/html_sections.hpp"
 #include "report/html_timeline.hpp"
+#include "report/text_layout.hpp"
 
 namespace hls4pc::report {
 
@@ -31,6 +32,12 @@ std::string value_text(const json& j, const char* key, int decimals = 0) {
     return grouped(it->get<double>(), decimals);
 }
 
+// Rates as the text reports print them (rate_text: 4 significant digits).
+std::string rate_value(const json& j, const char* key) {
+    const auto it = j.find(key);
+    return it == j.end() || !it->is_number() ? "n/a" : rate_text(it->get<double>());
+}
+
 void summary(std::ostream& o, const json& r, bool is_run) {
     const json& t = r.value("throughput", json::object());
     o << "<table class=\"summary\">";
@@ -47,10 +54,10 @@ void summary(std::ostream& o, const json& r, bool is_run) {
     const std::string src = estimated ? " <span class=\"estimate\">(estimate)</span>" : " (SystemC)";
     row("cycles a frame", value_text(t, "cycles_per_frame") + src + " \u00b7 ideal schedule " +
                               value_text(t, "cycles_per_frame_ideal"));
-    row("samples/s", value_text(t, "samples_per_second", 1) + src + " \u00b7 ideal " +
-                         value_text(t, "samples_per_second_ideal", 1));
+    row("samples/s", rate_value(t, "samples_per_second") + src + " \u00b7 ideal " +
+                         rate_value(t, "samples_per_second_ideal"));
     row("latency", value_text(t, "latency_cycles") + " cycles, first input word to last output word");
-    row("GOPS", value_text(t, "gops", 1) + " (one op a MAC, " + value_text(t, "macs_per_frame") + " MAC a frame)");
+    row("GOPS", rate_value(t, "gops") + " (one op a MAC, " + value_text(t, "macs_per_frame") + " MAC a frame)");
     row("bottleneck", escape(t.value("bottleneck", "")));
     row("schedule", escape(t.value("schedule", "")));
     if (t.contains("note")) row("note", escape(t.value("note", "")));
