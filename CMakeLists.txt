@@ -32,6 +32,15 @@ if(HLS4PC_SANITIZE)  # the sanitizer suite of CI (docs/robustness.md)
   # of -O3 under ASan, which is most of the sanitizer job's time in CI.
   add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # clang links ASan's runtime into the executable by default, where sim/util/asan_systemc.cpp
+    # could not stand in front of its __sanitizer_start_switch_fiber; its shared runtime is
+    # looked up as gcc's libasan is (RTLD_NEXT), and found through the rpath.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
+                    OUTPUT_VARIABLE HLS4PC_CLANG_ASAN_SO OUTPUT_STRIP_TRAILING_WHITESPACE)
+    get_filename_component(HLS4PC_CLANG_RT_DIR "${HLS4PC_CLANG_ASAN_SO}" DIRECTORY)
+    add_link_options(-shared-libasan -Wl,-rpath,${HLS4PC_CLANG_RT_DIR})
+  endif()
 endif()
 
 if(HLS4PC_FUZZ)  # a separate clang build of the readers and the fuzz targets only
@@ -66,6 +75,9 @@ file(GLOB_RECURSE HLS4PC_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/a
 add_executable(hls4pc-sim ${HLS4PC_APP_SOURCES})
 target_compile_definitions(hls4pc-sim PRIVATE HLS4PC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hls4pc-sim PRIVATE hls4pc)
+include(cmake/compile_time.cmake)
+hls4pc_compile_time(hls4pc)
+hls4pc_compile_time(hls4pc-sim <CLI/CLI.hpp>)
 # docs/stages/<kind>.md's generated sections, from the descriptors (a test fails when they drift).
 add_custom_target(docs-stages COMMAND hls4pc-sim info --write-docs ${CMAKE_SOURCE_DIR}/docs/stages
                   DEPENDS hls4pc-sim COMMENT "docs/stages: the generated sections from sim/stages/")

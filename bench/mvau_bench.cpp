@@ -12,6 +12,9 @@
 #include "kernels/mvau.hpp"
 #include "kernels/mvau_engine.hpp"
 
+// libsystemc is linked with the library (its timed pipeline) and references sc_main.
+extern "C" int sc_main(int, char**) { return 0; }
+
 using namespace hls4pc;
 using namespace hls4pc::kernels;
 using Clock = std::chrono::steady_clock;

@@ -12,6 +12,7 @@ target_compile_definitions(hls4pc-tests PRIVATE
   HLS4PC_SIM_EXE="$<TARGET_FILE:hls4pc-sim>"
   HLS4PC_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 add_dependencies(hls4pc-tests hls4pc-sim)
+hls4pc_compile_time(hls4pc-tests <catch2/catch.hpp>)
 if(HLS4PC_SANITIZE)
   # The sanitizer suite checks the library and the CLI, which keep ASan and UBSan; the test
   # sources themselves get ASan only. UBSan's instrumentation is most of a test file's

@@ -14,6 +14,7 @@
 #include "report/library_compat_report.hpp"
 #include "report/run_report.hpp"
 #include "timing/estimate.hpp"
+#include "util/ascii.hpp"
 #include "util/atomic_file.hpp"
 #include "util/staged_directory.hpp"
 
@@ -30,8 +31,7 @@ struct EstimateOptions {
 // The part a report names: the hw config's device when it is a full part number of the
 // table's device ("xc7z045ffg900-2"), else the table's part ("xc7z045").
 std::string part_of(const graph::Graph& g, const resources::Device& d) {
-    std::string dev = g.device, part = d.part;
-    for (auto& c : dev) c = (char)std::tolower((unsigned char)c);
+    const std::string dev = ascii_lower(g.device), part = d.part;
     return !part.empty() && dev.size() > part.size() && dev.compare(0, part.size(), part) == 0 ? g.device
                                                                                               : (part.empty() ? g.device : part);
 }

@@ -85,7 +85,10 @@ FinnResourceReport read_finn_post_synth(const std::string& path) {
     };
     FinnResourceReport r;
     r.file = path;
-    for (const auto& [name, v] : j.items()) {
+    for (const auto& item : j.items()) {
+        // Named copies, not a structured binding: the lambda below captures them (C++17).
+        const std::string name = item.key();
+        const nlohmann::json& v = item.value();
         const int nl = line_of(name);
         const std::string where = path + ":" + std::to_string(nl) + ": node '" + name + "'";
         if (!v.is_object())

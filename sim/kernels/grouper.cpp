@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "kernels/arith_common.hpp"
+#include "util/ascii.hpp"
 #include "util/error.hpp"
 
 namespace hls4pc::kernels {
@@ -11,8 +12,7 @@ namespace hls4pc::kernels {
 std::string_view to_string(Sampling s) { return s == Sampling::URS ? "urs" : "fps"; }
 
 Sampling parse_sampling(std::string_view text) {
-    std::string t(text);
-    for (char& ch : t) ch = (char)std::tolower((unsigned char)ch);
+    const std::string t = ascii_lower(text);
     if (t == "urs") return Sampling::URS;
     if (t == "fps") return Sampling::FPS;
     throw InputError("sampling '" + std::string(text) + "' is unknown, expected urs or fps");

@@ -23,11 +23,6 @@ struct Node {
     double x = 0, y = 0;
 };
 
-std::uint64_t u64(const json& j, const char* key) {
-    const auto it = j.find(key);
-    return it != j.end() && it->is_number() ? it->get<std::uint64_t>() : 0;
-}
-
 std::string shorten(const std::string& s, std::size_t n) { return s.size() <= n ? s : s.substr(0, n - 1) + "\u2026"; }
 
 struct Shares {
@@ -37,14 +32,14 @@ struct Shares {
 
 Shares shares_of(const json& st, std::uint64_t bottleneck_cycles) {
     Shares s;
-    const double b = (double)u64(st, "busy_cycles"), i = (double)u64(st, "stall_in_cycles"),
-                 o = (double)u64(st, "stall_out_cycles"), d = (double)u64(st, "idle_cycles");
+    const double b = (double)count_or_zero(st, "busy_cycles"), i = (double)count_or_zero(st, "stall_in_cycles"),
+                 o = (double)count_or_zero(st, "stall_out_cycles"), d = (double)count_or_zero(st, "idle_cycles");
     if (st.contains("busy_cycles") && b + i + o + d > 0) {
         const double t = b + i + o + d;
         s = Shares{b / t, i / t, o / t, d / t, true};
     } else {
-        const std::uint64_t c = st.contains("cycles_per_frame") ? u64(st, "cycles_per_frame")
-                                                               : u64(st, "schedule_cycles_per_frame");
+        const std::uint64_t c = st.contains("cycles_per_frame") ? count_or_zero(st, "cycles_per_frame")
+                                                               : count_or_zero(st, "schedule_cycles_per_frame");
         s.busy = bottleneck_cycles ? std::min(1.0, (double)c / (double)bottleneck_cycles) : 0;
         s.idle = 1 - s.busy;
     }
@@ -52,7 +47,7 @@ Shares shares_of(const json& st, std::uint64_t bottleneck_cycles) {
 }
 
 std::uint64_t stage_cycles(const json& st) {
-    return st.contains("cycles_per_frame") ? u64(st, "cycles_per_frame") : u64(st, "schedule_cycles_per_frame");
+    return st.contains("cycles_per_frame") ? count_or_zero(st, "cycles_per_frame") : count_or_zero(st, "schedule_cycles_per_frame");
 }
 
 void bar(std::ostream& o, double x, double y, double w, double h, const Shares& s) {
@@ -69,27 +64,27 @@ void bar(std::ostream& o, double x, double y, double w, double h, const Shares& 
 
 // Compact, to fit between two boxes: "depth/most/min"; the tooltip says it in words.
 std::string fifo_label(const json& f) {
-    const std::uint64_t depth = u64(f, "depth");
+    const std::uint64_t depth = count_or_zero(f, "depth");
     const std::string d = depth ? grouped((double)depth) : "\u221e";
     if (f.contains("max_occupancy")) {
-        std::string l = d + "/" + grouped((double)u64(f, "max_occupancy"));
+        std::string l = d + "/" + grouped((double)count_or_zero(f, "max_occupancy"));
         if (f.contains("min_depth") && f["min_depth"].is_number()) l += "/" + grouped(f["min_depth"].get<double>());
         return l;
     }
-    return d + "/" + grouped((double)u64(f, "occupancy_one_frame"));
+    return d + "/" + grouped((double)count_or_zero(f, "occupancy_one_frame"));
 }
 
 std::string fifo_tooltip(const json& f) {
-    const std::uint64_t depth = u64(f, "depth");
+    const std::uint64_t depth = count_or_zero(f, "depth");
     std::string t = f.value("name", "") + ": " + std::to_string(f.value("width_bits", 0)) + " bits a word, depth " +
                     (depth ? grouped((double)depth) + " words" : std::string("unbounded")) +
                     (f.value("depth_auto", false) ? " (auto: sized by the simulator)" : "");
     if (f.contains("max_occupancy")) {
-        t += "; most words held " + grouped((double)u64(f, "max_occupancy"));
+        t += "; most words held " + grouped((double)count_or_zero(f, "max_occupancy"));
         if (f.contains("min_depth") && f["min_depth"].is_number())
             t += "; smallest depth of the same throughput " + grouped(f["min_depth"].get<double>());
     } else {
-        t += "; words one frame leaves in it " + grouped((double)u64(f, "occupancy_one_frame")) + " (estimate)";
+        t += "; words one frame leaves in it " + grouped((double)count_or_zero(f, "occupancy_one_frame")) + " (estimate)";
     }
     return t;
 }
@@ -188,8 +183,8 @@ std::string dataflow_svg(const json& report) {
             const double dy = (y2 - y1) / 2;
             c1x = x1, c1y = y1 + dy, c2x = x2, c2y = y2 - dy;
         }
-        const std::uint64_t depth = u64(f, "depth");
-        const bool filled = f.contains("max_occupancy") && depth && u64(f, "max_occupancy") >= depth;
+        const std::uint64_t depth = count_or_zero(f, "depth");
+        const bool filled = f.contains("max_occupancy") && depth && count_or_zero(f, "max_occupancy") >= depth;
         const double mx = 0.125 * x1 + 0.375 * c1x + 0.375 * c2x + 0.125 * x2;
         const double my = 0.125 * y1 + 0.375 * c1y + 0.375 * c2y + 0.125 * y2;
         const std::string label = fifo_label(f);
@@ -220,9 +215,9 @@ std::string dataflow_svg(const json& report) {
           << "\"><title>" << escape(n.name) << " (" << escape(n.kind) << ")\n"
           << grouped((double)stage_cycles(st)) << " cycles a frame by its latency model";
         if (s.measured)
-            o << "\nbusy " << grouped((double)u64(st, "busy_cycles")) << ", stalled on input "
-              << grouped((double)u64(st, "stall_in_cycles")) << ", on output " << grouped((double)u64(st, "stall_out_cycles"))
-              << ", idle " << grouped((double)u64(st, "idle_cycles")) << " cycles";
+            o << "\nbusy " << grouped((double)count_or_zero(st, "busy_cycles")) << ", stalled on input "
+              << grouped((double)count_or_zero(st, "stall_in_cycles")) << ", on output " << grouped((double)count_or_zero(st, "stall_out_cycles"))
+              << ", idle " << grouped((double)count_or_zero(st, "idle_cycles")) << " cycles";
         if (is_bottleneck) o << "\nthe bottleneck";
         o << "</title><rect x=\"" << n.x << "\" y=\"" << n.y << "\" width=\"" << kNodeW << "\" height=\"" << kNodeH
           << "\" rx=\"4\" fill=\"white\" stroke=\"" << (is_bottleneck ? kStallOutColor : "#555") << "\" stroke-width=\""

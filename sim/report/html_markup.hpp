@@ -3,6 +3,8 @@
 // it renders in any browser, offline, and in a mail client's viewer.
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <string>
 
@@ -12,6 +14,11 @@ std::string escape(const std::string& s);  // text and attribute values
 // 556547 -> "556,547"; fractional values keep `decimals` digits.
 std::string grouped(double v, int decimals = 0);
 std::string percent(double fraction, int decimals = 1);
+// The report's count j[key]; 0 when absent or not a number (a functional run has no cycles).
+inline std::uint64_t count_or_zero(const nlohmann::json& j, const char* key) {
+    const auto it = j.find(key);
+    return it != j.end() && it->is_number() ? it->get<std::uint64_t>() : 0;
+}
 
 // The stage states' colours, the same in the graph, the legend and the tables.
 inline constexpr const char* kBusyColor = "#2e9d4e";

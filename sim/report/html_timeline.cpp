@@ -13,11 +13,6 @@ using nlohmann::json;
 
 namespace {
 
-std::uint64_t u64(const json& j, const char* key) {
-    const auto it = j.find(key);
-    return it != j.end() && it->is_number() ? it->get<std::uint64_t>() : 0;
-}
-
 // Ticks along a time axis of `width` pixels from x0, for cycles 0..end.
 void time_axis(std::ostream& o, double x0, double width, double y_top, double y_axis, double end) {
     const double step = nice_step(end, 6);
@@ -51,9 +46,9 @@ std::string gantt_svg(const json& report) {
         if (st.contains("frames") && st["frames"].is_array()) {
             spans = true;
             for (std::size_t f = 0; f < st["frames"].size(); ++f)
-                bars.push_back(Bar{i, f, u64(st["frames"][f], "start"), u64(st["frames"][f], "end")});
+                bars.push_back(Bar{i, f, count_or_zero(st["frames"][f], "start"), count_or_zero(st["frames"][f], "end")});
         } else if (st.contains("last_out_cycle")) {
-            bars.push_back(Bar{i, 0, u64(st, "first_out_cycle"), u64(st, "last_out_cycle")});
+            bars.push_back(Bar{i, 0, count_or_zero(st, "first_out_cycle"), count_or_zero(st, "last_out_cycle")});
         }
     }
     if (bars.empty()) return "";
@@ -96,7 +91,7 @@ std::string occupancy_svg(const json& report, std::size_t count) {
     std::vector<Candidate> c;
     for (const auto& f : report["fifos"]) {
         if (!f.contains("occupancy") || !f["occupancy"].contains("max_words")) continue;
-        const double depth = (double)u64(f, "depth"), most = (double)u64(f, "max_occupancy");
+        const double depth = (double)count_or_zero(f, "depth"), most = (double)count_or_zero(f, "max_occupancy");
         const auto& bins = f["occupancy"]["max_words"];
         const double mean = mean_of(bins);
         // Bounded FIFOs by how full they were over the run (a FIFO full for long is where
@@ -114,16 +109,16 @@ std::string occupancy_svg(const json& report, std::size_t count) {
     for (std::size_t k = 0; k < c.size(); ++k) {
         const json& f = *c[k].fifo;
         const auto& bins = f["occupancy"]["max_words"];
-        const double bin = (double)u64(f["occupancy"], "bin_cycles");
-        const double depth = (double)u64(f, "depth");
-        double ymax = std::max(depth, (double)u64(f, "max_occupancy"));
+        const double bin = (double)count_or_zero(f["occupancy"], "bin_cycles");
+        const double depth = (double)count_or_zero(f, "depth");
+        double ymax = std::max(depth, (double)count_or_zero(f, "max_occupancy"));
         ymax = std::max(1.0, ymax);
         const double ox = (double)(k % cols) * (cw + gap), oy = (double)(k / cols) * (ch + gap);
         const double pw = cw - L - 10, ph = ch - T - B, end = std::max(1.0, bin * (double)bins.size());
         o << "<g class=\"occupancy-chart\" data-fifo=\"" << escape(f.value("name", "")) << "\" transform=\"translate(" << ox
           << "," << oy << ")\"><text x=\"" << L << "\" y=\"14\" font-size=\"11\">" << escape(f.value("name", "")) << " ("
           << (depth > 0 ? "depth " + grouped(depth) : std::string("unbounded")) << ", most "
-          << grouped((double)u64(f, "max_occupancy")) << " words, " << grouped(mean_of(bins), 1) << " on average)</text>";
+          << grouped((double)count_or_zero(f, "max_occupancy")) << " words, " << grouped(mean_of(bins), 1) << " on average)</text>";
         const double ystep = std::max(1.0, nice_step(ymax, 4));  // whole words
         for (double y = 0; y <= ymax * 1.0001; y += ystep) {
             const double py = T + ph - y / ymax * ph;

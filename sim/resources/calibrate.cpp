@@ -18,6 +18,7 @@
 #include "io/hls_report.hpp"
 #include "io/yaml_config.hpp"
 #include "resources/resource_model_of.hpp"
+#include "util/ascii.hpp"
 #include "util/error.hpp"
 
 namespace hls4pc::resources {
@@ -68,15 +69,10 @@ double pick(const Resources& r, const std::string& resource) { return resource =
 
 // ---- parameters ----------------------------------------------------------------------------
 
-std::string lower(std::string s) {
-    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return (char)std::tolower(c); });
-    return s;
-}
-
 // The kind a module name starts with (its name or an alias: the library's function names);
 // "" if none.
 std::string kind_from_name(const std::string& name) {
-    const std::string n = lower(name);
+    const std::string n = ascii_lower(name);
     for (const auto* d : graph::all_stage_kinds()) {
         std::vector<std::string> prefixes = d->aliases;
         prefixes.push_back(d->name);
@@ -298,7 +294,7 @@ std::vector<CalibrationModule> csynth_modules(const std::string& dir, std::vecto
         mod.measured = Resources{rep.lut, rep.ff, rep.bram18, 0, rep.dsp};
         // Naming convention first (the sidecar overrides it): <kind>[_<key><integer>]*.
         YAML::Node tokens(YAML::NodeType::Map);
-        const std::string top = lower(rep.top);
+        const std::string top = ascii_lower(rep.top);
         std::string kind = kind_from_name(top);
         std::string where = file + ": module name '" + rep.top + "'";
         if (!kind.empty()) {

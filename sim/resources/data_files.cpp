@@ -6,9 +6,10 @@
 #include <sstream>
 #include <limits>
 
-#include "io/yaml_config.hpp"
 #include "graph/stage_kind.hpp"
+#include "io/yaml_config.hpp"
 #include "resources/resource_model_of.hpp"
+#include "util/ascii.hpp"
 #include "util/error.hpp"
 
 namespace hls4pc::resources {
@@ -120,11 +121,6 @@ const std::vector<SharedSection>& shared_sections() {
     return s;
 }
 
-std::string lower(std::string s) {
-    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char ch) { return (char)std::tolower(ch); });
-    return s;
-}
-
 }  // namespace
 
 ResourceModel load_resource_model(const std::string& path) {
@@ -174,7 +170,7 @@ std::vector<Device> load_devices(const std::string& path) {
             throw InputError(n.where("lutram") + ": " + std::to_string((long long)d.lutram) +
                              " LUTRAM-capable LUTs, more than the device's " + std::to_string((long long)d.lut));
         for (const auto& o : out)
-            if (lower(o.name) == lower(d.name) || lower(o.part) == lower(d.part))
+            if (ascii_lower(o.name) == ascii_lower(d.name) || ascii_lower(o.part) == ascii_lower(d.part))
                 throw InputError(n.where("name") + ": device '" + d.name + "' (" + d.part +
                                  ") listed twice (also '" + o.name + "', " + o.part + ")");
         out.push_back(std::move(d));
@@ -185,13 +181,13 @@ std::vector<Device> load_devices(const std::string& path) {
 }
 
 const Device& find_device(const std::vector<Device>& devices, const std::string& name) {
-    const std::string q = lower(name);
+    const std::string q = ascii_lower(name);
     for (const auto& d : devices)
-        if (lower(d.name) == q || lower(d.part) == q) return d;
+        if (ascii_lower(d.name) == q || ascii_lower(d.part) == q) return d;
     // A full part number (package, speed grade) matches the longest device part it starts with.
     const Device* best = nullptr;
     for (const auto& d : devices)
-        if (!d.part.empty() && q.rfind(lower(d.part), 0) == 0 && (!best || d.part.size() > best->part.size()))
+        if (!d.part.empty() && q.rfind(ascii_lower(d.part), 0) == 0 && (!best || d.part.size() > best->part.size()))
             best = &d;
     if (best) return *best;
     std::string known;

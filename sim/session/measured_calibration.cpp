@@ -13,6 +13,7 @@
 #include "io/utilization_report.hpp"
 #include "io/yaml_config.hpp"
 #include "session/schedule_calibration.hpp"
+#include "util/ascii.hpp"
 #include "util/error.hpp"
 
 namespace hls4pc::session {
@@ -21,11 +22,6 @@ namespace fs = std::filesystem;
 using resources::Resources;
 
 namespace {
-
-std::string lower(std::string s) {
-    for (auto& c : s) c = (char)std::tolower((unsigned char)c);
-    return s;
-}
 
 std::string some_stage_idents(const graph::Graph& g) {
     std::string s;
@@ -36,7 +32,7 @@ std::string some_stage_idents(const graph::Graph& g) {
 
 // A Module cell "..._stage_<ident>" (Vitis HLS prefixes the top's name, a block design its own).
 std::string stage_of_module_cell(const graph::Graph& g, const std::string& module) {
-    const std::string m = lower(module);
+    const std::string m = ascii_lower(module);
     for (std::size_t p = m.find("stage_"); p != std::string::npos; p = m.find("stage_", p + 1)) {
         if (p > 0 && m[p - 1] != '_') continue;
         if (std::string s = stage_of_module(g, m.substr(p + 6)); !s.empty()) return s;
@@ -55,7 +51,7 @@ bool is_fifo(const std::string& instance, const std::string& module, std::option
         *d = std::stoull(m[2]);
         return true;
     }
-    const std::string a = lower(instance), b = lower(module);
+    const std::string a = ascii_lower(instance), b = ascii_lower(module);
     for (const std::string& s : {a, b})
         if (s.find("streamingfifo") != std::string::npos || s.rfind("start_for_", 0) == 0 ||
             s.find("_start_for_") != std::string::npos)
@@ -273,7 +269,7 @@ std::string stage_ident_of_instance(const std::string& instance) {
 std::string finn_sidecar_of(const std::string& json) {
     const fs::path p(json);
     std::string n = p.filename().string();
-    if (n.size() > 5 && lower(n.substr(n.size() - 5)) == ".json") n = n.substr(0, n.size() - 5);
+    if (n.size() > 5 && ascii_lower(n.substr(n.size() - 5)) == ".json") n = n.substr(0, n.size() - 5);
     return (p.parent_path() / (n + "_params.yaml")).string();
 }
 

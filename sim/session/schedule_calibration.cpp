@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "export/hls_export.hpp"
+#include "util/ascii.hpp"
 #include "util/error.hpp"
 
 namespace hls4pc::session {
@@ -17,11 +18,6 @@ namespace hls4pc::session {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string lower(std::string s) {
-    for (auto& c : s) c = (char)std::tolower((unsigned char)c);
-    return s;
-}
 
 std::string strip_top(const std::string& s) {
     const std::string suffix = "_top";
@@ -121,7 +117,7 @@ ModuleMaps::ModuleMaps(const graph::Graph& g, const std::vector<std::string>& ma
         const std::string module = s.substr(0, eq), stage = s.substr(eq + 1);
         if (g.stage_index(stage) < 0)
             throw InputError("--map '" + s + "': no stage '" + stage + "' in the graph (stages: " + some_stages(g) + ")");
-        const std::string key = lower(module);
+        const std::string key = ascii_lower(module);
         if (stage_of_.count(key) && stage_of_[key] != stage)
             throw InputError("--map '" + s + "': module '" + module + "' is already mapped to stage '" + stage_of_[key] + "'");
         stage_of_[key] = stage;
@@ -130,7 +126,7 @@ ModuleMaps::ModuleMaps(const graph::Graph& g, const std::vector<std::string>& ma
 }
 
 std::string ModuleMaps::find(const std::string& module) {
-    const std::string key = lower(module);
+    const std::string key = ascii_lower(module);
     auto it = stage_of_.find(key);
     if (it == stage_of_.end()) return "";
     used_[key] = true;
@@ -145,9 +141,9 @@ std::vector<std::string> ModuleMaps::unused() const {
 }
 
 std::string stage_of_module(const graph::Graph& g, const std::string& module) {
-    const std::string m = lower(module), stripped = strip_top(m);
+    const std::string m = ascii_lower(module), stripped = strip_top(m);
     for (const auto& s : g.stages) {
-        const std::string id = lower(hls::c_identifier(s.name));
+        const std::string id = ascii_lower(hls::c_identifier(s.name));
         if (id == m || id == stripped) return s.name;
     }
     return "";
@@ -218,15 +214,15 @@ ScheduleCalibration calibrate_schedules(const graph::Graph& g, const ScheduleCal
         cosim_of[stage] = file;
         const io::CosimReport::Run* run = nullptr;
         for (const auto& r : c.runs)
-            if (lower(r.language) == "verilog") run = &r;
+            if (ascii_lower(r.language) == "verilog") run = &r;
         if (!run)
             for (const auto& r : c.runs)
-                if (lower(r.status) == "pass") {
+                if (ascii_lower(r.status) == "pass") {
                     run = &r;
                     break;
                 }
         if (!run) throw InputError(file + ": element 'Status': no Verilog run and no run with status Pass");
-        if (lower(run->status) != "pass")
+        if (ascii_lower(run->status) != "pass")
             throw InputError(file + ": element 'Status': the " + run->language + " run's status is " + run->status +
                              " (a failed co-simulation measures nothing)");
         const auto lat = run->latency_avg ? run->latency_avg : run->latency.max;

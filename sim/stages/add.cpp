@@ -66,7 +66,7 @@ StageOutputs run_add(StageParams& p, const StagePaths& paths) {
     return r;
 }
 
-const std::vector<StageCommandVariant> kCommand = {
+const std::vector<StageCommandVariant> add_commands = {
     {"default", "residual add of --in and --in2", true, false, false, run_add, true, {}},
 };
 
@@ -106,6 +106,6 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
          {"input_a_bits", "int", "bits", "operand a width"}, {"input_b_bits", "int", "bits", "operand b width"},
          {"output_bits", "int", "bits", "sum width"}}},
         timing::make_add_latency(), resources::make_add_resources(), stages::add_defines,
-        stages::add_calibration, stages::kCommand, stages::add_hls_stage);
+        stages::add_calibration, stages::add_commands, stages::add_hls_stage);
     return d;
 }

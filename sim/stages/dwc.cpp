@@ -71,7 +71,7 @@ StageOutputs run_dwc(StageParams& p, const StagePaths& paths) {
     return r;
 }
 
-const std::vector<StageCommandVariant> kCommand = {
+const std::vector<StageCommandVariant> dwc_commands = {
     {"default", "data-width converter between InWidth and OutWidth bit words", false, false, false, run_dwc, true, {}},
 };
 
@@ -108,6 +108,6 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
         {{"channels", "int", "", "C"}, {"in_lanes", "int", "", "lanes a word in"}, {"out_lanes", "int", "", "lanes a word out"},
          {"bits", "int", "8", "lane width"}}},
         timing::make_dwc_latency(), resources::make_dwc_resources(), stages::dwc_defines,
-        stages::dwc_calibration, stages::kCommand, stages::dwc_hls_stage);
+        stages::dwc_calibration, stages::dwc_commands, stages::dwc_hls_stage);
     return d;
 }

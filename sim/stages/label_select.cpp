@@ -57,7 +57,7 @@ StageOutputs run_label_select(StageParams& p, const StagePaths& paths) {
     return r;
 }
 
-const std::vector<StageCommandVariant> kCommand = {
+const std::vector<StageCommandVariant> label_select_commands = {
     {"default", "top-NumTop labels of each score vector (FINN LabelSelect)", false, false, false, run_label_select,
      true, {"label-select"}},
 };
@@ -98,6 +98,6 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
         {{"classes", "int", "", "scores a vector"}, {"pe", "int", "", "lanes a word"}, {"top", "int", "1", "labels a vector"},
          {"bits", "int", "8", "score width"}, {"label_bits", "int", "8", "label width"}}},
         timing::make_label_select_latency(), resources::make_label_select_resources(), stages::label_select_defines,
-        stages::label_select_calibration, stages::kCommand, stages::label_select_hls_stage);
+        stages::label_select_calibration, stages::label_select_commands, stages::label_select_hls_stage);
     return d;
 }

@@ -75,7 +75,7 @@ StageOutputs run_maxpool(StageParams& p, const StagePaths& paths, bool windowed)
     return r;
 }
 
-const std::vector<StageCommandVariant> kCommand = {
+const std::vector<StageCommandVariant> maxpool_commands = {
     {"pairwise", "the library's pairwise MaxPool1D (kernel 2, stride 2)", false, false, false,
      [](StageParams& p, const StagePaths& s) { return run_maxpool(p, s, false); }, true, {}},
     {"window", "max over KernelDim consecutive pixels (neighbour / global max)", false, false, false,
@@ -136,6 +136,6 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
         {{"channels", "int", "", "C"}, {"simd", "int", "", "SIMD"}, {"window", "int", "2", "pixels a window"},
          {"bits", "int", "8", "lane width in and out"}}},
         timing::make_maxpool_latency(), resources::make_maxpool_resources(), stages::maxpool_defines,
-        stages::maxpool_calibration, stages::kCommand, stages::maxpool_hls_stage);
+        stages::maxpool_calibration, stages::maxpool_commands, stages::maxpool_hls_stage);
     return d;
 }

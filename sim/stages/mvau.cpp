@@ -152,7 +152,7 @@ StageRun mvau_port(MvauPort port) {
     return [port](StageParams& p, const StagePaths& s) { return run_mvau(p, s, port); };
 }
 
-const std::vector<StageCommandVariant> kCommand = {
+const std::vector<StageCommandVariant> mvau_commands = {
     {"conv", "pointwise conv: input buffer + MAC (SF words a pixel in, NF out)", false, true, false,
      mvau_port(MvauPort::Conv), true, {"mvau-conv"}},
     {"mac", "pointwise-conv MAC on its replicated input (NF*SF words a pixel in)", false, true, false,
@@ -233,6 +233,6 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
          {"res_type", "choice (lut|dsp)", "lut", "multipliers in LUTs or DSPs"},
          {"ram_style", "choice (auto|block|distributed)", "auto", "the weight memory's kind"}}},
         timing::make_mvau_latency(), resources::make_mvau_resources(), stages::mvau_defines,
-        stages::mvau_calibration, stages::kCommand, stages::mvau_hls_stage);
+        stages::mvau_calibration, stages::mvau_commands, stages::mvau_hls_stage);
     return d;
 }

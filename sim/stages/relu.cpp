@@ -43,7 +43,7 @@ StageOutputs run_relu(StageParams& p, const StagePaths& paths) {
         p, paths, [](const kernels::ReluConfig& c, const Frame& f, kernels::ReluCounters* n) { return kernels::relu(c, f, n); });
 }
 
-const std::vector<StageCommandVariant> kCommand = {
+const std::vector<StageCommandVariant> relu_commands = {
     {"default", "ReLU with SIMD lanes", false, false, false, run_relu, true, {}},
 };
 
@@ -77,6 +77,6 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
         {{"output", "values", "Q_Out(x) overflowed (x >= 0)"}},
         {{"channels", "int", "", "C"}, {"simd", "int", "", "SIMD"}, {"bits", "int", "8", "lane width in and out"}}},
         timing::make_relu_latency(), resources::make_relu_resources(), stages::relu_defines,
-        stages::relu_calibration, stages::kCommand, stages::relu_hls_stage);
+        stages::relu_calibration, stages::relu_commands, stages::relu_hls_stage);
     return d;
 }

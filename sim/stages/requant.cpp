@@ -49,7 +49,7 @@ StageOutputs run_requant(StageParams& p, const StagePaths& paths) {
         p, paths, [](const kernels::RequantConfig& c, const Frame& f, kernels::RequantCounters* n) { return kernels::requant(c, f, n); });
 }
 
-const std::vector<StageCommandVariant> kCommand = {
+const std::vector<StageCommandVariant> requant_commands = {
     {"default", "requantize SIMD lanes: out = Q_Out(x)", false, false, false, run_requant, true, {}},
 };
 
@@ -88,6 +88,6 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::k
          {"in_bits", "int", "32", "input lane width (ap_fixed<in_bits, in_bits/2>)"},
          {"out_bits", "int", "8", "output lane width (ap_fixed<out_bits, 3, AP_RND_CONV, AP_SAT>)"}}},
         timing::make_requant_latency(), resources::make_requant_resources(), stages::requant_defines,
-        stages::requant_calibration, stages::kCommand, stages::requant_hls_stage);
+        stages::requant_calibration, stages::requant_commands, stages::requant_hls_stage);
     return d;
 }

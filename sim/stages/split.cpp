@@ -50,7 +50,7 @@ StageOutputs run_split(StageParams& p, const StagePaths& paths) {
     return r;
 }
 
-const std::vector<StageCommandVariant> kCommand = {
+const std::vector<StageCommandVariant> split_commands = {
     {"default", "one stream copied to two (--out and --out2)", false, false, true, run_split, true, {}},
 };
 
@@ -84,6 +84,6 @@ const hls4pc::graph::StageKindDescriptor& hls4pc::graph::descriptor_of<hls4pc::g
         {{"channels", "int", "", "C"}, {"lanes", "int", "", "lanes a word; divides channels"},
          {"bits", "int", "8", "lane width"}}},
         timing::make_split_latency(), resources::make_split_resources(), stages::split_defines,
-        stages::split_calibration, stages::kCommand, stages::split_hls_stage);
+        stages::split_calibration, stages::split_commands, stages::split_hls_stage);
     return d;
 }

@@ -8,7 +8,14 @@
 // stack-buffer-overflow. This definition is linked into the executables, so libsystemc's
 // weak reference binds to it: it substitutes the thread's real stack for (NULL, 0) and
 // forwards to ASan's own function.
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__)  // gcc's name for -fsanitize=address
+#define HLS4PC_ASAN 1
+#elif defined(__has_feature)  // clang's
+#if __has_feature(address_sanitizer)
+#define HLS4PC_ASAN 1
+#endif
+#endif
+#if defined(HLS4PC_ASAN)
 
 #include <dlfcn.h>
 #include <pthread.h>

@@ -16,6 +16,7 @@
 #include "resources/resource_model_of.hpp"
 #include "resources/resources.hpp"
 #include "resources/stage_coefficients.hpp"
+#include "support/dump_edit.hpp"
 #include "support/run_cli.hpp"
 #include "support/scratch.hpp"
 #include "util/error.hpp"
@@ -108,13 +109,6 @@ void report(const fs::path& xml, const std::string& top, const graph::StageNode&
     write(xml, csynth_xml(top, std::round(r.lut), std::round(r.ff), std::round(r.bram18), std::round(r.dsp)));
 }
 
-std::vector<std::string> lines_of(const std::string& path) {
-    std::ifstream in(path);
-    std::vector<std::string> v;
-    for (std::string l; std::getline(in, l);) v.push_back(l);
-    return v;
-}
-
 }  // namespace
 
 TEST_CASE("calibrate CLI: reports made from known coefficients are fitted back to them", "[app][calibrate]") {
@@ -179,7 +173,7 @@ TEST_CASE("calibrate CLI: reports made from known coefficients are fitted back t
     CHECK(fitted.multiplier.k_ceil == base.multiplier.k_ceil);
 
     // The file: the same lines but for the fitted values, each keeping its comment.
-    const auto a = lines_of(resources::default_resource_model_path()), b = lines_of(out);
+    const auto a = testsupport::lines_of(resources::default_resource_model_path()), b = testsupport::lines_of(out);
     REQUIRE(a.size() == b.size());
     int changed = 0;
     for (std::size_t i = 0; i < a.size(); ++i) {

@@ -21,6 +21,7 @@
 #include "resources/stage_coefficients.hpp"
 #include "session/measured_calibration.hpp"
 #include "session/pipeline_setup.hpp"
+#include "support/fixtures.hpp"
 #include "support/run_cli.hpp"
 #include "support/scratch.hpp"
 #include "util/error.hpp"
@@ -30,8 +31,6 @@ using Catch::Contains;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string fixture(const std::string& name) { return std::string(HLS4PC_SOURCE_DIR) + "/tests/io/fixtures/" + name; }
 
 const graph::Graph& default_graph() {
     static const graph::Graph g = session::build_pipeline(session::PipelineOptions{});
@@ -56,7 +55,7 @@ std::map<std::string, std::pair<double, double>> error_by_kind(const std::map<st
 TEST_CASE("calibrate --utilization: instance names match stages, the fit moves toward the measurement",
           "[app][calibrate][utilization]") {
     testsupport::ScratchDir d("calibrate-util");
-    const std::string rpt = fixture("vivado_2019_2_utilization_hier.rpt");
+    const std::string rpt = testsupport::io_fixture("vivado_2019_2_utilization_hier.rpt");
     const std::string out = d.file("fitted.yaml");
     const auto r = testsupport::run_cli("calibrate --utilization " + rpt + " --out " + out);
     INFO(r.out << r.err);
@@ -115,14 +114,14 @@ TEST_CASE("calibrate --utilization: instance names match stages, the fit moves t
 
 TEST_CASE("calibrate: 2022.2 table, FINN JSON (sidecar kinds, --map) and csynth together", "[app][calibrate][utilization]") {
     testsupport::ScratchDir d("calibrate-finn");
-    const std::string json = fixture("finn_post_synth_resources.json");
+    const std::string json = testsupport::io_fixture("finn_post_synth_resources.json");
     // One csynth report of a ReLU module, named by the naming convention.
     std::ofstream(d.file("relu_csynth.xml"))
         << "<?xml version=\"1.0\"?>\n<profile>\n<UserAssignments><Part>xc7z045-ffg900-2</Part>"
            "<TopModelName>relu_ch128_simd8</TopModelName></UserAssignments>\n<AreaEstimates><Resources>"
            "<BRAM_18K>0</BRAM_18K><DSP48E>0</DSP48E><FF>140</FF><LUT>97</LUT></Resources></AreaEstimates>\n</profile>\n";
     const auto r = testsupport::run_cli("calibrate --csynth " + d.path.string() + " --utilization " +
-                                        fixture("vivado_2022_2_utilization_hier.rpt") + " --finn-json " + json +
+                                        testsupport::io_fixture("vivado_2022_2_utilization_hier.rpt") + " --finn-json " + json +
                                         " --map StreamingDataWidthConverter_hls_0=s2.transfer.dwc");
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
@@ -144,7 +143,7 @@ TEST_CASE("calibrate: 2022.2 table, FINN JSON (sidecar kinds, --map) and csynth 
 TEST_CASE("calibrate --utilization: --map overrides the instance name; bad inputs are exit 2",
           "[app][calibrate][utilization]") {
     testsupport::ScratchDir d("calibrate-util-map");
-    const std::string rpt = fixture("vivado_2019_2_utilization_hier.rpt");
+    const std::string rpt = testsupport::io_fixture("vivado_2019_2_utilization_hier.rpt");
     auto r = testsupport::run_cli("calibrate --utilization " + rpt + " --map stage_s1_transfer_relu_U0=s2.transfer.relu" +
                                   " --map no_such_instance=s2.pool");
     INFO(r.out << r.err);
@@ -175,7 +174,7 @@ TEST_CASE("calibrate --utilization: --map overrides the instance name; bad input
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Contains("no stage 'nope'"));
     // A FINN sidecar entry naming no stage / no kind.
-    fs::copy_file(fixture("finn_post_synth_resources.json"), d.path / "r.json");
+    fs::copy_file(testsupport::io_fixture("finn_post_synth_resources.json"), d.path / "r.json");
     testsupport::write_json(d.file("r_params.yaml"), {{"MVAU_hls_0", "s9.transfer"}});
     r = testsupport::run_cli("calibrate --finn-json " + d.file("r.json"));
     CHECK(r.exit_code == 2);

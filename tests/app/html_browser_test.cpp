@@ -60,6 +60,8 @@ TEST_CASE("the default run's HTML report in headless chromium: renders, a node a
     CHECK(testsupport::occurrences(parsed, "class=\"fifo-edge\"") == j["fifos"].size());
     CHECK(testsupport::occurrences(parsed, "class=\"stage-node bottleneck\"") == 1);
     CHECK(testsupport::occurrences(parsed, "<svg") >= 4);  // dataflow, timeline, FIFOs, confusion
+    // The full default run searched each FIFO's smallest depth: every edge's tooltip gives it.
+    CHECK(testsupport::occurrences(parsed, "; smallest depth of the same throughput ") == j["fifos"].size());
     // The browser's console messages are logged as CONSOLE(...) / "Uncaught ..." lines.
     CHECK(!std::regex_search(log, std::regex("CONSOLE|Uncaught|SyntaxError|ERROR:.*(html|svg)", std::regex::icase)));
 

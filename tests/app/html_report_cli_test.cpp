@@ -34,7 +34,9 @@ void check_self_contained(const std::string& html) {
 
 TEST_CASE("run --html: one node a stage, one edge a FIFO, the bottleneck, frames over time, accuracy", "[app][html]") {
     ScratchDir dir("html-run");
-    const auto run = testsupport::default_run_with_html(dir);
+    // Without the min-depth search (119 more SystemC runs, 9 of this test's 10 s; 200 s under
+    // the sanitizers): the browser test draws the page of the full default run.
+    const auto run = testsupport::default_run_with_html(dir, "--no-fifo-search");
     const auto& j = run.report;
     const std::string& page = run.page;
     check_self_contained(page);

@@ -17,7 +17,7 @@ using testsupport::ScratchDir;
 using Catch::Matchers::Contains;
 
 namespace {
-std::vector<std::string> lines_of(const std::string& s) {
+std::vector<std::string> text_lines(const std::string& s) {
     std::vector<std::string> v;
     std::istringstream in(s);
     for (std::string l; std::getline(in, l);) v.push_back(l);
@@ -25,12 +25,12 @@ std::vector<std::string> lines_of(const std::string& s) {
 }
 // The line holding `what` (the first), "" when none does.
 std::string line_with(const std::string& text, const std::string& what) {
-    for (const auto& l : lines_of(text))
+    for (const auto& l : text_lines(text))
         if (l.find(what) != std::string::npos) return l;
     return "";
 }
 void check_width(const std::string& out) {
-    for (const auto& l : lines_of(out)) {
+    for (const auto& l : text_lines(out)) {
         INFO(l);
         CHECK(l.size() <= 100);
     }
@@ -49,7 +49,7 @@ TEST_CASE("run text report: 100 columns, class names, misclassified first, per c
     REQUIRE(j["frames"].size() == 40);
     // The frames table: each row "index predicted label [x]" with class names; the
     // misclassified ones (marked x) before any correct one.
-    const auto ls = lines_of(r.out);
+    const auto ls = text_lines(r.out);
     std::size_t at = 0;
     while (at < ls.size() && ls[at].rfind("frames (", 0) != 0) ++at;
     REQUIRE(at < ls.size());

@@ -9,36 +9,18 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/dump_edit.hpp"
 #include "support/run_cli.hpp"
 #include "support/scratch.hpp"
 
 using testsupport::run_cli;
+using testsupport::flip_bit;
+using testsupport::lines_of;
 using testsupport::ScratchDir;
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::vector<std::string> lines_of(const std::string& path) {
-    std::vector<std::string> v;
-    std::ifstream in(path);
-    for (std::string l; std::getline(in, l);) v.push_back(l);
-    return v;
-}
-
-// Flips bit `bit` of word `word` (MSB-first hex, spec section 2) in place.
-void flip_bit(const std::string& path, std::size_t word, int bit) {
-    auto lines = lines_of(path);
-    REQUIRE(word < lines.size());
-    std::string& w = lines[word];
-    const std::size_t digit = w.size() - 1 - (std::size_t)bit / 4;
-    REQUIRE(digit < w.size());
-    const std::string hex = "0123456789abcdef";
-    const int v = (int)hex.find(w[digit]) ^ (1 << (bit % 4));
-    w[digit] = hex[(std::size_t)v];
-    std::ofstream out(path, std::ios::trunc);
-    for (const auto& l : lines) out << l << "\n";
-}
 
 nlohmann::json crosscheck_json(const std::string& e, const std::string& a, int expect_exit,
                                const std::string& extra = "") {

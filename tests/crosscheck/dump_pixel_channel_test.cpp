@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "support/dump_edit.hpp"
 #include "support/run_cli.hpp"
 #include "support/scratch.hpp"
 
@@ -16,27 +17,7 @@ using testsupport::run_cli;
 using testsupport::ScratchDir;
 using testsupport::slurp;
 namespace fs = std::filesystem;
-
-namespace {
-
-// Flips bit `bit` of word `word` of a dump (MSB-first hex, spec section 2) in place.
-void flip_bit(const std::string& path, std::size_t word, int bit) {
-    std::vector<std::string> lines;
-    {
-        std::ifstream in(path);
-        for (std::string l; std::getline(in, l);) lines.push_back(l);
-    }
-    REQUIRE(word < lines.size());
-    std::string& w = lines[word];
-    const std::size_t digit = w.size() - 1 - (std::size_t)bit / 4;
-    REQUIRE(digit < w.size());
-    const std::string hex = "0123456789abcdef";
-    w[digit] = hex[(std::size_t)((int)hex.find(w[digit]) ^ (1 << (bit % 4)))];
-    std::ofstream out(path, std::ios::trunc);
-    for (const auto& l : lines) out << l << "\n";
-}
-
-}  // namespace
+using testsupport::flip_bit;
 
 TEST_CASE("crosscheck: a flipped lane is named by pixel and channel, old manifests say layout unknown",
           "[crosscheck][app]") {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "fixed/hex_dump.hpp"
+#include "support/dump_edit.hpp"
 #include "support/run_cli.hpp"
 #include "support/scratch.hpp"
 #include "support/vendor.hpp"
@@ -24,9 +25,9 @@
 namespace fs = std::filesystem;
 using testsupport::shell;
 using testsupport::slurp;
+using testsupport::lines_of;
 
 namespace {
-
 
 std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
@@ -125,13 +126,6 @@ std::vector<WidthCase> width_cases() {
          {"0bf9c8" + z57 + "1", "0d0001" + z58, "f", "00", std::string(64, 'f')},
          {"0bf9c8" + z57 + "1", "0d0001" + z58, std::string(63, '0') + "f", std::string(64, '0'), std::string(64, 'f')}},
     };
-}
-
-std::vector<std::string> lines_of(const std::string& path) {
-    std::vector<std::string> v;
-    std::ifstream in(path);
-    for (std::string l; std::getline(in, l);) v.push_back(l);
-    return v;
 }
 
 std::vector<std::string> canonical_words(const std::string& path, int bits) {

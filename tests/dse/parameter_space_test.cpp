@@ -7,9 +7,11 @@
 #include "dse/parameter_space.hpp"
 #include "graph/builder.hpp"
 #include "pipeline/pipeline_fixtures.hpp"
+#include "support/input_error.hpp"
 #include "util/error.hpp"
 
 using namespace hls4pc;
+using testsupport::error_of;
 using Catch::Contains;
 
 namespace {
@@ -19,17 +21,6 @@ graph::HwSpec tiny_hw(const testsupport::ScratchDir& dir) {
 }
 graph::ModelSpec tiny_model(const testsupport::ScratchDir& dir) {
     return graph::load_model_spec(testsupport::write_text(dir, "model.yaml", testsupport::tiny_model_yaml()));
-}
-
-// The message of the InputError `f` throws ("" if none).
-template <class F>
-std::string error_of(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
 }
 
 }  // namespace

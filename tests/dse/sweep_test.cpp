@@ -9,10 +9,12 @@
 #include "pipeline/pipeline_fixtures.hpp"
 #include "report/sweep_report.hpp"
 #include "resources/resource_estimate.hpp"
+#include "support/input_error.hpp"
 #include "timing/estimate.hpp"
 #include "util/error.hpp"
 
 using namespace hls4pc;
+using testsupport::error_of;
 using Catch::Contains;
 
 namespace {
@@ -26,16 +28,6 @@ dse::SweepSetup tiny_setup(const testsupport::ScratchDir& dir) {
     const auto devices = resources::load_devices(resources::default_devices_path());
     s.device = resources::find_device(devices, "zc706");
     return s;
-}
-
-template <class F>
-std::string error_of(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <regex>
 
 #include "io/hls_report.hpp"
+#include "support/fixtures.hpp"
 #include "support/run_cli.hpp"
 #include "support/scratch.hpp"
 #include "util/error.hpp"
@@ -19,8 +20,6 @@ using testsupport::ScratchDir;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string fixture(const std::string& name) { return std::string(HLS4PC_SOURCE_DIR) + "/tests/io/fixtures/" + name; }
 
 using R = io::CycleRange;
 const R undef{};
@@ -118,7 +117,7 @@ io::HlsModuleReport model_module(const std::string& version) {
 }  // namespace
 
 TEST_CASE("hls report: a Vivado HLS 2019.2 csynth.xml, every field", "[io][hls_report]") {
-    const std::string path = fixture("vivado_2019_2_csynth.xml");
+    const std::string path = testsupport::io_fixture("vivado_2019_2_csynth.xml");
     const auto mods = io::read_csynth_modules(path);
     REQUIRE(mods.size() == 1);
     const auto& m = mods[0];
@@ -193,7 +192,7 @@ TEST_CASE("hls report: a Vivado HLS 2019.2 csynth.xml, every field", "[io][hls_r
 }
 
 TEST_CASE("hls report: a Vitis HLS 2022.2 csynth.xml is several modules, the top first", "[io][hls_report]") {
-    const std::string path = fixture("vitis_2022_2_csynth.xml");
+    const std::string path = testsupport::io_fixture("vitis_2022_2_csynth.xml");
     const auto mods = io::read_csynth_modules(path);
     // The top's own <Module> block repeats its summary: read once.
     REQUIRE(mods.size() == 3);
@@ -277,7 +276,7 @@ TEST_CASE("hls report: a Vitis HLS 2022.2 csynth.xml is several modules, the top
 }
 
 TEST_CASE("hls report: a cosim report's runs", "[io][hls_report][cosim]") {
-    const std::string path = fixture("knn_group_top_cosim.rpt");
+    const std::string path = testsupport::io_fixture("knn_group_top_cosim.rpt");
     const auto c = io::read_cosim(path);
     CHECK(c.file == path);
     CHECK(c.module == "knn_group_top");
@@ -388,7 +387,7 @@ TEST_CASE("hls report: a bad csynth report names the file, the line and the elem
     CHECK_THAT(csynth_error(f), Contains(f + ":2:") && Contains("no <profile>") && Contains("<report>"));
 
     // One bad value in an otherwise good report: its line, its element path, the value.
-    const std::string good = testsupport::slurp(fixture("vivado_2019_2_csynth.xml"));
+    const std::string good = testsupport::slurp(testsupport::io_fixture("vivado_2019_2_csynth.xml"));
     auto edited = [&](const std::string& name, const std::string& from, const std::string& to) {
         const auto at = good.find(from);
         REQUIRE(at != std::string::npos);
@@ -414,7 +413,7 @@ TEST_CASE("hls report: a bad csynth report names the file, the line and the elem
     f = edited("norange.xml", "<min>70</min>", "<low>70</low>");
     CHECK_THAT(csynth_error(f), Contains("query_loop/Latency/range") && Contains("<min> and <max>"));
     // A Vitis HLS module block's "a ~ b".
-    const std::string vitis = testsupport::slurp(fixture("vitis_2022_2_csynth.xml"));
+    const std::string vitis = testsupport::slurp(testsupport::io_fixture("vitis_2022_2_csynth.xml"));
     const auto at = vitis.find("18 ~ 130</PipelineInitiationInterval>");
     REQUIRE(at != std::string::npos);
     f = bad("tilde.xml", vitis.substr(0, at) + "130 ~ 18" + vitis.substr(at + 8));
@@ -467,7 +466,7 @@ TEST_CASE("hls report: find_csynth_reports and a cosim report that is not one", 
     CHECK_THAT(cosim_error(missing), Contains(missing) && Contains("cannot be read"));
     const auto notable = write(d.path / "log_cosim.rpt", "INFO: [COSIM 212-47] Using XSIM for RTL simulation.\n");
     CHECK_THAT(cosim_error(notable), Contains(notable) && Contains("no table"));
-    const std::string table = testsupport::slurp(fixture("knn_group_top_cosim.rpt"));
+    const std::string table = testsupport::slurp(testsupport::io_fixture("knn_group_top_cosim.rpt"));
     const auto swap = [&](const std::string& name, const std::string& from, const std::string& to) {
         std::string t = table;
         t.replace(t.find(from), from.size(), to);

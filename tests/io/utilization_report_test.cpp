@@ -12,6 +12,7 @@
 #include <string>
 
 #include "io/utilization_report.hpp"
+#include "support/fixtures.hpp"
 #include "support/run_cli.hpp"
 #include "support/scratch.hpp"
 #include "util/error.hpp"
@@ -21,8 +22,6 @@ using Catch::Contains;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string fixture(const std::string& name) { return std::string(HLS4PC_SOURCE_DIR) + "/tests/io/fixtures/" + name; }
 
 const io::UtilizationRow& row(const io::UtilizationReport& r, const std::string& path_suffix) {
     for (const auto& x : r.rows)
@@ -36,7 +35,7 @@ const io::UtilizationRow& row(const io::UtilizationReport& r, const std::string&
 // The fixture's text with the first match of `re` replaced, written to `dir/name`.
 std::string variant(const fs::path& dir, const std::string& name, const std::string& fixture_name, const std::string& re,
                     const std::string& with) {
-    const std::string text = testsupport::slurp(fixture(fixture_name));
+    const std::string text = testsupport::slurp(testsupport::io_fixture(fixture_name));
     const std::string changed = std::regex_replace(text, std::regex(re), with, std::regex_constants::format_first_only);
     REQUIRE(changed != text);
     const std::string path = (dir / name).string();
@@ -58,7 +57,7 @@ int line_of(const std::string& path, const std::string& needle) {
 }  // namespace
 
 TEST_CASE("utilization report: Vivado 2019.2 hierarchical table", "[io][utilization]") {
-    const std::string f = fixture("vivado_2019_2_utilization_hier.rpt");
+    const std::string f = testsupport::io_fixture("vivado_2019_2_utilization_hier.rpt");
     const auto r = io::read_utilization_report(f);
     CHECK(r.version == "2019.2");
     CHECK(r.design == "design_1_wrapper");
@@ -105,7 +104,7 @@ TEST_CASE("utilization report: Vivado 2019.2 hierarchical table", "[io][utilizat
 
 TEST_CASE("utilization report: Vivado 2022.2 layout (DSP Blocks, a level's own primitives, a note)",
           "[io][utilization]") {
-    const std::string f = fixture("vivado_2022_2_utilization_hier.rpt");
+    const std::string f = testsupport::io_fixture("vivado_2022_2_utilization_hier.rpt");
     const auto r = io::read_utilization_report(f);
     CHECK(r.version == "2022.2");
     CHECK(r.device == "xc7z045ffg900-2");
@@ -193,7 +192,7 @@ TEST_CASE("utilization report: malformed tables name the file and the line", "[i
 
 TEST_CASE("FINN post_synth_resources.json: nodes, (top) and the DSP key of both FINN generations",
           "[io][utilization][finn]") {
-    const std::string f = fixture("finn_post_synth_resources.json");
+    const std::string f = testsupport::io_fixture("finn_post_synth_resources.json");
     const auto r = io::read_finn_post_synth(f);
     REQUIRE(r.top);
     CHECK(r.top->lut == 24718);

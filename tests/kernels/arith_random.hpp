@@ -7,14 +7,13 @@
 #include <vector>
 
 #include "fixed/format.hpp"
+#include "support/random_ints.hpp"
 
 namespace arith_test {
 
 using hls4pc::fx::Format;
 
-inline int uniform(std::mt19937_64& rng, int lo, int hi) {  // inclusive
-    return lo + (int)(rng() % (std::uint64_t)(hi - lo + 1));
-}
+using testsupport::uniform;
 
 // A format of width in [wmin, wmax] with frac bits `frac`; random modes (WRAP_SM only when
 // signed); `p_signed` chance of being signed.

@@ -9,12 +9,11 @@
 
 #include "golden/sampling_reference.hpp"
 #include "kernels/distance.hpp"
+#include "support/random_ints.hpp"
 
 namespace sampling_test {
 
-inline int uniform(std::mt19937_64& rng, int lo, int hi) {  // inclusive
-    return lo + (int)(rng() % (std::uint64_t)(hi - lo + 1));
-}
+using testsupport::uniform;
 
 // 3*n raws of ap_fixed<wl,iwl>: a mix of full-range raws, raws from a small set of levels
 // (ties) and copies of earlier points (duplicates).

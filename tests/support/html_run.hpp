@@ -16,12 +16,12 @@ struct HtmlRun {
     std::string html_path, page;
 };
 
-// `run --frames 2` on the bundled defaults, both reports written into `dir`.
-inline HtmlRun default_run_with_html(const ScratchDir& dir) {
+// `run --frames 2 <extra>` on the bundled defaults, both reports written into `dir`.
+inline HtmlRun default_run_with_html(const ScratchDir& dir, const std::string& extra = "") {
     HtmlRun h;
     const std::string report = dir.file("run.json");
     h.html_path = dir.file("run.html");
-    const auto r = run_cli("run --frames 2 --report " + report + " --html " + h.html_path);
+    const auto r = run_cli("run --frames 2 " + extra + " --report " + report + " --html " + h.html_path);
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
     h.report = nlohmann::json::parse(slurp(report));
