@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages hls4pc-sim builds and tests with (docs/dependencies.md).
 # Safe to run again: it only calls apt-get when something is missing.
 #   bash .ci/install-deps.sh           the build and the test suite
-#   bash .ci/install-deps.sh --fuzz    also clang and its runtime (libFuzzer) for fuzz/run.sh
+#   bash .ci/install-deps.sh --fuzz    also clang and its runtimes: the sanitizer build and fuzz/run.sh
 set -euo pipefail
 packages=(cmake g++ make pkg-config libsystemc-dev libeigen3-dev libspdlog-dev catch2 libhdf5-dev
           nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libtinyxml2-dev python3-numpy python3-h5py python3-yaml
