@@ -5,6 +5,7 @@ include(Catch)
 # code under test. ctest runs every TEST_CASE in its own process (one SystemC simulation
 # per process, see docs/testing.md).
 file(GLOB_RECURSE HLS4PC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER HLS4PC_TEST_SOURCES EXCLUDE REGEX "/tests/shims/")  # preloaded modules, below
 add_executable(hls4pc-tests ${HLS4PC_TEST_SOURCES})
 target_include_directories(hls4pc-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hls4pc-tests PRIVATE hls4pc Catch2::Catch2WithMain)
@@ -12,6 +13,13 @@ target_compile_definitions(hls4pc-tests PRIVATE
   HLS4PC_SIM_EXE="$<TARGET_FILE:hls4pc-sim>"
   HLS4PC_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 add_dependencies(hls4pc-tests hls4pc-sim)
+# The fault-injection shim the CLI runs under (LD_PRELOAD) in write_fault_cli_test.cpp: its
+# own module, uninstrumented (it sits in front of ASan's interceptors, which stay in place).
+add_library(hls4pc-write-fault MODULE shims/write_fault.cpp)
+target_compile_options(hls4pc-write-fault PRIVATE -fno-sanitize=all)
+target_link_libraries(hls4pc-write-fault PRIVATE ${CMAKE_DL_LIBS})
+add_dependencies(hls4pc-tests hls4pc-write-fault)
+target_compile_definitions(hls4pc-tests PRIVATE HLS4PC_WRITE_FAULT_SHIM="$<TARGET_FILE:hls4pc-write-fault>")
 hls4pc_compile_time(hls4pc-tests <catch2/catch.hpp>)
 if(HLS4PC_SANITIZE)
   # The sanitizer suite checks the library and the CLI, which keep ASan and UBSan; the test

@@ -13,8 +13,10 @@
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -129,10 +131,12 @@ int run_calibrate_schedules(const CalibrateOptions& o) {
     RemoveUnlessReleased guard{check};
     {
         std::ofstream f(check, std::ios::binary | std::ios::trunc);
-        if (!f) throw InputError("--write-hw " + o.write_hw + ": cannot create the file (" + out_dir.string() + ")");
+        if (!f)
+            throw InputError("--write-hw " + o.write_hw + ": cannot create the file in " + out_dir.string() + ": " +
+                             std::strerror(errno));
         f << text;
-        f.flush();
-        if (!f) throw InputError("--write-hw " + o.write_hw + ": write failed");
+        if (f) f.close();
+        if (f.fail()) throw InputError("--write-hw " + o.write_hw + ": write failed: " + std::strerror(errno));
     }
     timing::Estimate after;
     try {

@@ -62,6 +62,7 @@ void check_outputs_are_written(const RunCliOptions& o) {
     if (!o.html.empty() && r.float_only)
         refuse("--html", o.html, "draws the fixed-point pipeline, and a --float run has none; drop --float");
     if (!o.html.empty()) check_output_file(o.html, "--html");
+    if (!o.vcd.empty()) check_output_file(o.vcd, "--vcd");  // before the SystemC run, not after it
     if (r.vcd_clock && o.vcd.empty()) throw InputError("--vcd-clock: adds a clock to the --vcd trace, and no --vcd was given");
     if (!o.dump_dir.empty() && r.float_only)
         refuse("--dump-dir", o.dump_dir, "dumps the fixed-point streams, and a --float run has none; drop --float");

@@ -21,14 +21,18 @@ void write_file_atomically(const std::string& path, const std::function<void(std
         try {
             writer(out);
             out.flush();
+            // Closed here, not by the destructor: the last buffer goes out now, and a full
+            // disk (ENOSPC, EDQUOT) may show only then.
+            if (out) out.close();
         } catch (...) {
             out.close();
             std::remove(tmp.c_str());
             throw;
         }
-        if (!out) {
+        if (out.fail()) {
+            const std::string why = std::strerror(errno);
             std::remove(tmp.c_str());
-            throw InputError(path + ": write failed: " + std::strerror(errno));
+            throw InputError(path + ": write failed: " + why + "; the earlier file, if any, is unchanged");
         }
     }
     if (std::rename(tmp.c_str(), path.c_str()) != 0) {

@@ -1,5 +1,7 @@
 #include "util/staged_directory.hpp"
 
+#include <fcntl.h>  // AT_FDCWD
+#include <stdio.h>  // renameat2, RENAME_EXCHANGE (glibc >= 2.28)
 #include <unistd.h>
 
 #include <filesystem>
@@ -45,11 +47,21 @@ std::string StagedDirectory::path(const std::string& relative) const {
 
 void StagedDirectory::commit() {
     std::error_code ec;
+    const bool existed = fs::exists(dir_, ec);
+    // The previous output and the new one swap names in one step (Linux renameat2
+    // RENAME_EXCHANGE), so that `dir` is always one of them, even under kill -9; the
+    // previous one, now under the staging name, is then removed.
+    if (existed && ::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, dir_.c_str(), RENAME_EXCHANGE) == 0) {
+        committed_ = true;
+        fs::remove_all(staging_, ec);
+        staging_cleanup_.release();
+        return;
+    }
+    // No exchange on this file system (EINVAL): two renames, the old output moved aside first.
     const std::string old = dir_ + ".old." + std::to_string(::getpid());
     InterruptCleanup old_cleanup(old);
     // An interrupt between the two renames would leave neither the old nor the new `dir`.
     InterruptShield shield;
-    const bool existed = fs::exists(dir_, ec);
     if (existed) {
         fs::rename(dir_, old, ec);
         if (ec) throw InputError(option_ + " " + dir_ + ": cannot move the previous output aside (" + ec.message() + ")");

@@ -16,44 +16,15 @@
 #include "support/paths.hpp"
 #include "support/run_cli.hpp"
 #include "support/scratch.hpp"
+#include "support/spawn_cli.hpp"
 #include "util/interrupt_cleanup.hpp"
-
-extern char** environ;
 
 using Catch::Contains;
 namespace fs = std::filesystem;
+using testsupport::leftovers;
+using testsupport::spawn_cli;
 
 namespace {
-
-pid_t spawn_cli(const std::vector<std::string>& args, const std::string& err_file) {
-    std::vector<std::string> all{testsupport::sim_exe()};
-    all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    // A test run from a background shell ignores SIGINT; the child must not inherit that.
-    posix_spawnattr_t at;
-    posix_spawnattr_init(&at);
-    sigset_t def, none;
-    sigemptyset(&def);
-    sigaddset(&def, SIGINT);
-    sigaddset(&def, SIGTERM);
-    sigemptyset(&none);
-    posix_spawnattr_setsigdefault(&at, &def);
-    posix_spawnattr_setsigmask(&at, &none);
-    posix_spawnattr_setflags(&at, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
-    pid_t pid = -1;
-    const int rc = posix_spawn(&pid, argv[0], &fa, &at, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&fa);
-    posix_spawnattr_destroy(&at);
-    REQUIRE(rc == 0);
-    return pid;
-}
 
 // Polls `ready` for up to 60 s; false when the child ended first or time ran out.
 template <class F>
@@ -80,18 +51,6 @@ int reap(pid_t pid) {
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     return st;
-}
-
-// Names under `dir` that look like a staging path of some process.
-std::vector<std::string> leftovers(const fs::path& dir) {
-    std::vector<std::string> v;
-    for (const auto& e : fs::recursive_directory_iterator(dir)) {
-        const std::string n = e.path().filename().string();
-        if (n.find(".partial.") != std::string::npos || n.find(".tmp.") != std::string::npos ||
-            n.find(".old.") != std::string::npos)
-            v.push_back(e.path().string());
-    }
-    return v;
 }
 
 void expect_interrupted(int status, int sig, const std::string& err_file) {

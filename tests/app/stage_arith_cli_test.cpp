@@ -10,6 +10,7 @@
 #include "golden/elementwise_golden.hpp"
 #include "golden/mvau_golden.hpp"
 #include "kernels/kernel_common.hpp"
+#include "support/dump_edit.hpp"
 #include "support/paths.hpp"
 #include "support/run_cli.hpp"
 #include "support/scratch.hpp"
@@ -18,6 +19,7 @@ using namespace hls4pc;
 using testsupport::run_cli;
 using testsupport::write_json;
 using Dir = testsupport::ScratchDir;
+using testsupport::read_dump;
 
 namespace {
 
@@ -30,10 +32,6 @@ std::vector<std::int64_t> random_raws(std::mt19937_64& rng, std::size_t n, const
 
 void write_dump(const std::string& path, const std::vector<std::int64_t>& values, int lanes, const fx::Format& f) {
     fx::write_hex_dump(path, kernels::pack(values, lanes, f));
-}
-
-std::vector<std::int64_t> read_dump(const std::string& path, int lanes, const fx::Format& f) {
-    return kernels::unpack(fx::read_hex_dump(path, lanes, f.width), f);
 }
 
 void put_format(nlohmann::json& j, const std::string& prefix, const fx::Format& f) {

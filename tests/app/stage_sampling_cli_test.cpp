@@ -12,6 +12,7 @@
 #include "fixed/quantize.hpp"
 #include "golden/sampling_reference.hpp"
 #include "kernels/kernel_common.hpp"
+#include "support/dump_edit.hpp"
 #include "support/paths.hpp"
 #include "support/run_cli.hpp"
 #include "support/scratch.hpp"
@@ -20,14 +21,11 @@ using namespace hls4pc;
 using testsupport::run_cli;
 using testsupport::write_json;
 using Dir = testsupport::ScratchDir;
+using testsupport::read_dump;
 
 namespace {
 
 const fx::Format kIndex = fx::Format::make(16, 16, false);
-
-std::vector<std::int64_t> read_dump(const std::string& path, int lanes, const fx::Format& f) {
-    return kernels::unpack(fx::read_hex_dump(path, lanes, f.width), f);
-}
 
 std::vector<std::int64_t> small_points(std::mt19937_64& rng, int n, const fx::Format& f, bool ties) {
     std::vector<std::int64_t> p((std::size_t)n * 3);

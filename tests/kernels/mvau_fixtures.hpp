@@ -55,4 +55,9 @@ inline std::string engine_vs_golden(const hls4pc::kernels::MvauConfig& c, const 
     return e.path_reason() + (got != g.out ? " (bits differ)" : " (counters differ)");
 }
 
+// The kernel's operation counters agree with the golden model's.
+inline bool same_counters(const hls4pc::kernels::MvauCounters& a, const golden::MvauResult& g) {
+    return a.mul == g.mul && a.acc == g.acc && a.bias == g.bias && a.output == g.output;
+}
+
 }  // namespace mvau_fixtures

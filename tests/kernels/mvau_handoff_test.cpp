@@ -17,6 +17,7 @@
 using namespace hls4pc;
 using namespace hls4pc::kernels;
 using arith_test::uniform;
+using mvau_fixtures::same_counters;
 
 namespace {
 
@@ -56,10 +57,6 @@ Layer make_layer(std::mt19937_64& rng, int c_in, int c_out, const fx::Format& in
 golden::MvauResult golden_of(const Layer& l, const Frame& in) {
     return golden::mvau(mvau_fixtures::spec_of(l.cfg), l.m, l.b,
                         mvau_fixtures::replicate(in, l.cfg.in_channels, l.cfg.neuron_fold()));
-}
-
-bool same_counters(const MvauCounters& a, const golden::MvauResult& g) {
-    return a.mul == g.mul && a.acc == g.acc && a.bias == g.bias && a.output == g.output;
 }
 
 bool supported(bool int8) { return int8 ? detail::int8_gemm_supported() : detail::int16_gemm_supported(); }

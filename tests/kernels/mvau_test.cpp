@@ -15,6 +15,7 @@ using namespace hls4pc::kernels;
 using arith_test::uniform;
 using mvau_fixtures::replicate;
 using mvau_fixtures::spec_of;
+using mvau_fixtures::same_counters;
 
 namespace {
 
@@ -34,10 +35,6 @@ MvauConfig random_config(std::mt19937_64& rng) {
     c.bias = arith_test::format_with_frac(rng, 2, 12, c.acc.frac_bits() + uniform(rng, -3, 3), 0.9);
     c.output = arith_test::format_with_frac(rng, 2, 16, c.acc.frac_bits() - uniform(rng, -1, 6), 0.8);
     return c;
-}
-
-bool same_counters(const MvauCounters& a, const golden::MvauResult& g) {
-    return a.mul == g.mul && a.acc == g.acc && a.bias == g.bias && a.output == g.output;
 }
 
 }  // namespace

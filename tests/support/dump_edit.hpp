@@ -1,15 +1,24 @@
-// Edits of dump files (docs/crosscheck.md) for the crosscheck tests: a flipped bit must be
-// found at its stage, word and lane.
+// Reading and editing dump files (docs/crosscheck.md) in tests: the raws a stage wrote, and a
+// flipped bit the crosscheck must find at its stage, word and lane.
 #pragma once
 
 #include <catch2/catch.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include "fixed/hex_dump.hpp"
+#include "kernels/kernel_common.hpp"
+
 namespace testsupport {
+
+// The raws of a dump of `lanes` lanes of format `f`.
+inline std::vector<std::int64_t> read_dump(const std::string& path, int lanes, const hls4pc::fx::Format& f) {
+    return hls4pc::kernels::unpack(hls4pc::fx::read_hex_dump(path, lanes, f.width), f);
+}
 
 // The lines of a text file.
 inline std::vector<std::string> lines_of(const std::string& path) {

@@ -24,13 +24,14 @@ inline std::string slurp(const std::string& path) {
     return ss.str();
 }
 
-// `args` is appended to the binary's path as shell words (quote them yourself).
-inline CliResult run_cli(const std::string& args) {
+// `args` is appended to the binary's path as shell words (quote them yourself); `env`, if
+// any, goes before it as the shell's VAR=value words.
+inline CliResult run_cli_env(const std::string& env, const std::string& args) {
     static int counter = 0;
     const std::string base = (std::filesystem::temp_directory_path() /
                               ("hls4pc-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++)))
                                  .string();
-    const std::string cmd = sim_exe() + " " + args + " >" + base + ".out 2>" + base + ".err </dev/null";
+    const std::string cmd = env + " " + sim_exe() + " " + args + " >" + base + ".out 2>" + base + ".err </dev/null";
     const int status = std::system(cmd.c_str());
     CliResult r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -40,5 +41,7 @@ inline CliResult run_cli(const std::string& args) {
     std::remove((base + ".err").c_str());
     return r;
 }
+
+inline CliResult run_cli(const std::string& args) { return run_cli_env("", args); }
 
 }  // namespace testsupport
