@@ -1,6 +1,8 @@
 #include "io/procedural_dataset.hpp"
 
 #include <H5Cpp.h>
+#include <fcntl.h>  // AT_FDCWD
+#include <stdio.h>  // renameat2, RENAME_EXCHANGE
 #include <unistd.h>
 
 #include <algorithm>
@@ -179,17 +181,39 @@ ProceduralSummary write_procedural_dataset(const std::string& out_dir, const Pro
         std::vector<std::string> names(all_names.begin(), all_names.begin() + o.classes);
         write_text(staging / "shape_names.txt", names);
 
-        // Move into place: the whole directory when DIR is new (or empty), else file by file
-        // (each rename atomic), then stale data files of an earlier run go.
-        // An interrupt amid the renames would leave a mix of two data sets.
+        // Move into place: the whole directory when DIR is new (or empty). Else DIR's other
+        // files join the new data set as hard links in the staging directory, which then
+        // swaps names with DIR in one step (renameat2 RENAME_EXCHANGE): even kill -9 finds
+        // one whole data set, never a mix; the earlier one goes with the staging name.
+        // Where that cannot be done (subdirectories, another file system's rules), file by
+        // file (each rename atomic), then stale data files of an earlier run go; an
+        // interrupt amid those renames would leave a mix of two data sets.
         const InterruptShield shield;
         const bool fresh = !fs::exists(out, ec) || fs::is_empty(out, ec);
-        if (fresh) {
+        const auto ours = [](const std::string& name) {
+            return ::fnmatch("ply_data_train*.h5", name.c_str(), 0) == 0 ||
+                   ::fnmatch("ply_data_test*.h5", name.c_str(), 0) == 0;
+        };
+        std::set<std::string> written;
+        for (const auto& e : fs::directory_iterator(staging)) written.insert(e.path().filename().string());
+        bool swapped = false;
+        if (!fresh) {
+            bool linked = true;
+            for (const auto& e : fs::directory_iterator(out)) {
+                const std::string name = e.path().filename().string();
+                if (written.count(name) || ours(name)) continue;  // replaced, or stale
+                if (!e.is_regular_file(ec) || ::link(e.path().c_str(), (staging / name).c_str()) != 0) {
+                    linked = false;
+                    break;
+                }
+            }
+            swapped = linked && ::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, out.c_str(), RENAME_EXCHANGE) == 0;
+            if (swapped) fs::remove_all(staging, ec);  // the earlier data set
+        }
+        if (!swapped && fresh) {
             fs::rename(staging, out, ec);  // replaces an empty directory
             if (ec) throw InputError(where + ": cannot move " + staging.string() + " into place: " + ec.message());
-        } else {
-            std::set<std::string> written;
-            for (const auto& e : fs::directory_iterator(staging)) written.insert(e.path().filename().string());
+        } else if (!swapped) {
             for (const auto& name : written) {
                 fs::rename(staging / name, out / name, ec);
                 if (ec) throw InputError(where + ": cannot move " + name + " into place: " + ec.message());
@@ -197,9 +221,7 @@ ProceduralSummary write_procedural_dataset(const std::string& out_dir, const Pro
             std::vector<fs::path> stale;
             for (const auto& e : fs::directory_iterator(out)) {
                 const std::string name = e.path().filename().string();
-                const bool ours = ::fnmatch("ply_data_train*.h5", name.c_str(), 0) == 0 ||
-                                  ::fnmatch("ply_data_test*.h5", name.c_str(), 0) == 0;
-                if (ours && !written.count(name)) stale.push_back(e.path());
+                if (ours(name) && !written.count(name)) stale.push_back(e.path());
             }
             for (const auto& p : stale) fs::remove(p, ec);
             fs::remove_all(staging, ec);
