@@ -8,3 +8,6 @@ foreach(src ${HLS4PC_BENCH_SOURCES})
   add_executable(bench-${name} ${src})
   target_link_libraries(bench-${name} PRIVATE hls4pc)
 endforeach()
+# bench-memory runs the CLI as a user does.
+target_compile_definitions(bench-memory PRIVATE HLS4PC_CLI="$<TARGET_FILE:hls4pc-sim>")
+add_dependencies(bench-memory hls4pc-sim)

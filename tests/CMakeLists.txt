@@ -20,6 +20,12 @@ target_compile_options(hls4pc-write-fault PRIVATE -fno-sanitize=all)
 target_link_libraries(hls4pc-write-fault PRIVATE ${CMAKE_DL_LIBS})
 add_dependencies(hls4pc-tests hls4pc-write-fault)
 target_compile_definitions(hls4pc-tests PRIVATE HLS4PC_WRITE_FAULT_SHIM="$<TARGET_FILE:hls4pc-write-fault>")
+# Its counterpart for inputs that change while read (input_change_cli_test.cpp).
+add_library(hls4pc-read-fault MODULE shims/read_fault.cpp)
+target_compile_options(hls4pc-read-fault PRIVATE -fno-sanitize=all)
+target_link_libraries(hls4pc-read-fault PRIVATE ${CMAKE_DL_LIBS})
+add_dependencies(hls4pc-tests hls4pc-read-fault)
+target_compile_definitions(hls4pc-tests PRIVATE HLS4PC_READ_FAULT_SHIM="$<TARGET_FILE:hls4pc-read-fault>")
 hls4pc_compile_time(hls4pc-tests <catch2/catch.hpp>)
 if(HLS4PC_SANITIZE)
   # The sanitizer suite checks the library and the CLI, which keep ASan and UBSan; the test

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "fixed/quantize.hpp"
@@ -14,13 +15,17 @@
 
 namespace hls4pc::accuracy {
 
+kernels::Frame quantize_cloud(const std::vector<float>& cloud, const fx::Format& point, std::uint64_t* overflows) {
+    kernels::Frame out;
+    out.reserve(cloud.size());
+    for (float v : cloud) out.push_back(fx::from_double((double)v, point, overflows, "point coordinate"));
+    return out;
+}
+
 std::vector<kernels::Frame> quantize_clouds(const std::vector<std::vector<float>>& clouds, const fx::Format& point,
                                             std::uint64_t* overflows) {
     std::vector<kernels::Frame> out(clouds.size());
-    for (std::size_t c = 0; c < clouds.size(); ++c) {
-        out[c].reserve(clouds[c].size());
-        for (float v : clouds[c]) out[c].push_back(fx::from_double((double)v, point, overflows, "point coordinate"));
-    }
+    for (std::size_t c = 0; c < clouds.size(); ++c) out[c] = quantize_cloud(clouds[c], point, overflows);
     return out;
 }
 
@@ -88,32 +93,43 @@ Evaluation evaluate(const graph::Graph& g, const graph::ModelSpec& model, const 
                     const LabelledClouds& data, const EvaluationOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();
     Evaluation e;
-    const auto frames = quantize_clouds(data.clouds, g.point_format, &e.input_overflows);
-    const std::size_t n = frames.size();
+    const std::size_t n = data.clouds.size();
     e.fixed.resize(n);
     const int threads = std::max(1, std::min<int>(o.threads, (int)std::max<std::size_t>(n, 1)));
-    {
-        ProgressBar bar("fixed point", n);
-        std::vector<std::unique_ptr<functional::FunctionalPipeline>> pipes;  // one per worker: kernels own scratch
-        for (int t = 0; t < threads; ++t) pipes.push_back(std::make_unique<functional::FunctionalPipeline>(g));
-        parallel_for(n, threads, n > 8 ? &bar : nullptr,
-                     [&](std::size_t i, int w) { e.fixed[i] = pipes[(std::size_t)w]->run_frame(frames[i]); });
-    }
-    for (const auto& r : e.fixed) e.fixed_predicted.push_back(r.predicted);
-
+    // One pass: each cloud quantized, through the fixed-point pipeline, then the float
+    // reference on its groups, which are then dropped. A run over many clouds holds their
+    // scores and counters, not their points as raws nor their groups (docs/robustness.md,
+    // "Memory").
+    std::optional<reference::FloatModel> fm;
+    std::vector<std::vector<float>> logits;
     if (o.with_float) {
         reference::FloatOptions fo;
         fo.lfsr = o.lfsr;
-        const reference::FloatModel fm(model, weights, fo);
-        std::vector<std::vector<float>> logits(n);
+        fm.emplace(model, weights, fo);
+        logits.resize(n);
         e.float_predicted.assign(n, -1);
-        ProgressBar bar("float reference", n);
-        parallel_for(n, threads, n > 8 ? &bar : nullptr, [&](std::size_t i, int) {
-            const auto given = to_reference(e.fixed[i].grouping);
-            auto r = fm.run(data.clouds[i], &given, false);
-            logits[i] = std::move(r.logits);
-            e.float_predicted[i] = r.predicted;
+    }
+    {
+        ProgressBar bar(fm ? "fixed point and float" : "fixed point", n);
+        std::vector<std::unique_ptr<functional::FunctionalPipeline>> pipes;  // one per worker: kernels own scratch
+        for (int t = 0; t < threads; ++t) pipes.push_back(std::make_unique<functional::FunctionalPipeline>(g));
+        std::vector<std::uint64_t> overflows((std::size_t)threads, 0);
+        parallel_for(n, threads, n > 8 ? &bar : nullptr, [&](std::size_t i, int w) {
+            const kernels::Frame frame = quantize_cloud(data.clouds[i], g.point_format, &overflows[(std::size_t)w]);
+            functional::FrameResult& fixed = e.fixed[i] = pipes[(std::size_t)w]->run_frame(frame);
+            if (fm) {
+                const auto given = to_reference(fixed.grouping);
+                auto r = fm->run(data.clouds[i], &given, false);
+                logits[i] = std::move(r.logits);
+                e.float_predicted[i] = r.predicted;
+            }
+            fixed.grouping = {};
         });
+        for (std::uint64_t v : overflows) e.input_overflows += v;
+    }
+    for (const auto& r : e.fixed) e.fixed_predicted.push_back(r.predicted);
+
+    if (fm) {
         e.has_float = true;
         std::size_t agree = 0;
         const int score_frac = std::get<kernels::LabelSelectConfig>(g.stages.back().config).input.frac_bits();
@@ -140,9 +156,10 @@ Evaluation evaluate(const graph::Graph& g, const graph::ModelSpec& model, const 
         e.compared_frames = std::min(n, o.compare_frames);
         for (std::size_t i = 0; i < e.compared_frames; ++i) {
             std::vector<kernels::Frame> streams;
-            const auto fr = pipe.run_frame(frames[i], &streams);
+            std::uint64_t counted_above = 0;
+            const auto fr = pipe.run_frame(quantize_cloud(data.clouds[i], g.point_format, &counted_above), &streams);
             const auto given = to_reference(fr.grouping);
-            const auto ref = fm.run(data.clouds[i], &given, true);
+            const auto ref = fm->run(data.clouds[i], &given, true);
             for (std::size_t k = 0; k < mvaus.size(); ++k) {
                 // The layer's output: the MVAU's, or its requant stage's (the wanted format).
                 const auto& st = g.stages[g.layer_output_stage(mvaus[k])];

@@ -39,7 +39,7 @@ struct EvaluationOptions {
 };
 
 struct Evaluation {
-    std::vector<functional::FrameResult> fixed;
+    std::vector<functional::FrameResult> fixed;  // every cloud's; their `grouping` dropped (the float reference's)
     std::vector<std::int64_t> fixed_predicted, float_predicted;
     ClassificationMetrics fixed_metrics, float_metrics;  // when labels are known
     bool has_float = false;
@@ -51,7 +51,8 @@ struct Evaluation {
     double seconds = 0;
 };
 
-// Quantizes every cloud into the graph's point format (counting overflows).
+// Quantizes a cloud (every cloud) into the graph's point format, counting overflows.
+kernels::Frame quantize_cloud(const std::vector<float>& cloud, const fx::Format& point, std::uint64_t* overflows);
 std::vector<kernels::Frame> quantize_clouds(const std::vector<std::vector<float>>& clouds, const fx::Format& point,
                                             std::uint64_t* overflows);
 

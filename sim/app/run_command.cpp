@@ -96,7 +96,6 @@ int write_float_reference(const RunCliOptions& o, const session::FloatReferenceR
 }
 
 int run_pipeline(RunCliOptions o) {
-    o.run.capture_streams = !o.dump_dir.empty();
     o.run.vcd = !o.vcd.empty();
     o.run.size_depths = !o.write_depths.empty();
     // Checked before the run, written at the end: a run never dies after minutes on a bad
@@ -104,14 +103,20 @@ int run_pipeline(RunCliOptions o) {
     check_outputs_are_written(o);
     check_write_depths(o);
     std::optional<StagedDirectory> dump;
-    if (o.run.capture_streams && !o.run.float_only) dump.emplace(o.dump_dir, check::kDumpManifest, "--dump-dir");
+    std::optional<check::DumpWriter> dump_writer;  // writes each stream as the run hands it over
+    if (!o.dump_dir.empty() && !o.run.float_only) {
+        dump.emplace(o.dump_dir, check::kDumpManifest, "--dump-dir");
+        o.run.stream_sink = [&](const graph::Graph& g, std::uint64_t frames, const std::string& source) {
+            return &dump_writer.emplace(*dump, g, frames, source);
+        };
+    }
     const session::RunResult r = session::run_session(o.run);
     if (r.float_reference) return write_float_reference(o, *r.float_reference);
 
     const report::RunSummary& s = r.summary;
     if (!o.confusion.empty() && r.evaluation && !s.labels.empty())
         write_text_file(o.confusion, r.evaluation->fixed_metrics.confusion_csv());
-    if (dump) check::write_dump_directory(*dump, *r.graph, r.streams, s.mode);
+    if (dump_writer) dump_writer->finish();
     if (r.vcd) r.vcd->write(o.vcd);
     const auto& sweep = r.precision_sweep;
     if (!sweep.empty()) {

@@ -79,21 +79,39 @@ std::string dump_manifest_text(const graph::Graph& g, std::uint64_t frames, cons
     return m.dump(2) + "\n";
 }
 
-void write_dump_directory(StagedDirectory& out, const graph::Graph& g,
-                          const std::vector<std::vector<kernels::Frame>>& frames, const std::string& source) {
+DumpWriter::DumpWriter(StagedDirectory& out, const graph::Graph& g, std::uint64_t frames, std::string source)
+    : out_(out), g_(g), frames_(frames), source_(std::move(source)), stream_of_channel_(g.channels.size(), -1) {
     std::vector<int> channel_of;
-    const auto streams = dump_streams(g, &channel_of);
-    for (std::size_t f = 0; f < frames.size(); ++f)
-        for (const auto& s : streams) {
-            const auto& values = frames[f].at((std::size_t)channel_of[(std::size_t)s.index]);
-            if (values.size() != s.words * (std::uint64_t)s.lanes)
-                throw std::logic_error("dump of " + s.channel + " frame " + std::to_string(f) + ": " +
-                                       std::to_string(values.size()) + " values, the graph says " +
-                                       std::to_string(s.words * (std::uint64_t)s.lanes));
-            fx::write_hex_dump(out.path(dump_stream_path(f, s)), kernels::pack(values, s.lanes, s.format));
-        }
-    write_file_atomically(out.path(kDumpManifest),
-                          [&](std::ostream& o) { o << dump_manifest_text(g, frames.size(), source); });
+    streams_ = dump_streams(g, &channel_of);
+    for (std::size_t s = 0; s < channel_of.size(); ++s) stream_of_channel_[(std::size_t)channel_of[s]] = (int)s;
+}
+
+void DumpWriter::stream_done(std::uint64_t frame, std::size_t channel, kernels::Frame&& values) noexcept {
+    if (failure_) return;  // the first failure is the one reported
+    try {
+        const DumpStream& s = streams_.at((std::size_t)stream_of_channel_.at(channel));
+        if (frame >= frames_) throw std::logic_error("dump of " + s.channel + ": frame " + std::to_string(frame) +
+                                                     " beyond the " + std::to_string(frames_) + " dumped");
+        if (values.size() != s.words * (std::uint64_t)s.lanes)
+            throw std::logic_error("dump of " + s.channel + " frame " + std::to_string(frame) + ": " +
+                                   std::to_string(values.size()) + " values, the graph says " +
+                                   std::to_string(s.words * (std::uint64_t)s.lanes));
+        fx::write_hex_dump(out_.path(dump_stream_path(frame, s)), kernels::pack(values, s.lanes, s.format));
+        ++written_;
+    } catch (...) {
+        failure_ = std::current_exception();
+    }
+}
+
+void DumpWriter::finish() {
+    if (failure_) std::rethrow_exception(failure_);
+    // Each (frame, stream) comes once, so a count short of all of them means some never came.
+    if (written_ != frames_ * streams_.size())
+        throw std::logic_error("dump: " + std::to_string(written_) + " streams written, expected " +
+                               std::to_string(frames_) + " frames x " + std::to_string(streams_.size()) +
+                               " streams (a simulator bug)");
+    write_file_atomically(out_.path(kDumpManifest),
+                          [&](std::ostream& o) { o << dump_manifest_text(g_, frames_, source_); });
 }
 
 namespace {

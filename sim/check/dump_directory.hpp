@@ -9,12 +9,14 @@
 #pragma once
 
 #include <cstdint>
+#include <exception>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "fixed/format.hpp"
 #include "graph/graph.hpp"
+#include "graph/stream_sink.hpp"
 #include "kernels/kernel_common.hpp"
 #include "util/staged_directory.hpp"
 
@@ -59,14 +61,31 @@ struct DumpManifest {
 // The streams of a graph in dataflow order; `channel_of[i]` is the graph channel of stream i.
 std::vector<DumpStream> dump_streams(const graph::Graph& g, std::vector<int>* channel_of = nullptr);
 
-// frames[f][c]: the values of graph channel c in frame f (as the functional path and the
-// SystemC taps give them). `source` says which ran ("systemc", "functional"). Writes into
-// the staging directory; the caller commits it, so the directory appears whole or not at all.
-void write_dump_directory(StagedDirectory& out, const graph::Graph& g,
-                          const std::vector<std::vector<kernels::Frame>>& frames, const std::string& source);
+// Writes a dump directory as a run goes: each stream's hex dump when the run hands it over
+// (graph::StreamSink), so the run holds the frames in flight, not every frame. `source`
+// says which path ran ("systemc", "functional"). Writes into the staging directory; the
+// caller commits it after finish(), so the directory appears whole or not at all.
+class DumpWriter final : public graph::StreamSink {
+public:
+    DumpWriter(StagedDirectory& out, const graph::Graph& g, std::uint64_t frames, std::string source);
+    void stream_done(std::uint64_t frame, std::size_t channel, kernels::Frame&& values) noexcept override;
+    // Rethrows the first write's failure, checks that every stream of every frame came,
+    // then writes the manifest.
+    void finish();
+
+private:
+    StagedDirectory& out_;
+    const graph::Graph& g_;
+    std::uint64_t frames_;
+    std::string source_;
+    std::vector<DumpStream> streams_;
+    std::vector<int> stream_of_channel_;
+    std::uint64_t written_ = 0;
+    std::exception_ptr failure_;
+};
 
 // The manifest.json text of a dump directory of `frames` frames of g's streams (what
-// write_dump_directory writes; an exported HLS project's testbench writes the same).
+// DumpWriter writes; an exported HLS project's testbench writes the same).
 std::string dump_manifest_text(const graph::Graph& g, std::uint64_t frames, const std::string& source);
 
 // Reads and validates <dir>/manifest.json; errors name the file, the stream and the field.

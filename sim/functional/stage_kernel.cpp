@@ -4,11 +4,15 @@
 
 namespace hls4pc::functional {
 
+// Only what happened: a zero count is no entry, so a frame's counters cost nothing where
+// nothing overflowed (an accuracy run keeps every cloud's).
 void StageCounters::add(const kernels::OverflowCounts& counts) {
-    for (const auto& c : counts) overflows[c.conversion] += c.count;
+    for (const auto& c : counts)
+        if (c.count) overflows[c.conversion] += c.count;
 }
 void StageCounters::add_hazards(const kernels::OverflowCounts& counts) {
-    for (const auto& c : counts) hazards[c.conversion] += c.count;
+    for (const auto& c : counts)
+        if (c.count) hazards[c.conversion] += c.count;
 }
 void StageCounters::add(const StageCounters& other) {
     for (const auto& [k, v] : other.overflows) overflows[k] += v;

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "io/hdf5_errors.hpp"
+#include "util/file_stamp.hpp"
 #include "util/error.hpp"
 #include "util/splitmix.hpp"
 
@@ -208,7 +209,7 @@ std::string read_open_file(const H5::H5File& f, const std::string& file, const D
                            FileReadState& st);
 
 // Reads one file into `out` (appending); returns its layout.
-std::string read_file(const std::string& file, const DatasetOptions& o, Dataset& out, FileReadState& st) {
+std::string read_file_once(const std::string& file, const DatasetOptions& o, Dataset& out, FileReadState& st) {
     std::error_code ec;
     if (!fs::exists(file, ec)) throw InputError(file + ": no such data file");
     if (fs::is_directory(file, ec)) throw InputError(file + ": is a directory, expected an HDF5 data file");
@@ -237,6 +238,11 @@ std::string read_file(const std::string& file, const DatasetOptions& o, Dataset&
         throw InputError(file + ": cannot read the data (the file may be truncated or damaged; HDF5: " +
                          hdf5_detail(e) + ")");
     }
+}
+
+// read_file_once, refused when the file changed while it was read.
+std::string read_file(const std::string& file, const DatasetOptions& o, Dataset& out, FileReadState& st) {
+    return read_unchanged(file, "data file", [&] { return read_file_once(file, o, out, st); });
 }
 
 // Whether a dataset has storage at all: one that was declared but never written reads as

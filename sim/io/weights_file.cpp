@@ -9,6 +9,7 @@
 
 #include "fixed/quantize.hpp"
 #include "io/hdf5_errors.hpp"
+#include "util/file_stamp.hpp"
 #include "util/error.hpp"
 #include "util/interrupt_cleanup.hpp"
 
@@ -145,9 +146,15 @@ void check_raws(const std::vector<std::int64_t>& raws, const fx::Format& f, cons
 
 }  // namespace
 
+static WeightsFile load_weights_file_once(const std::string& path, const WeightsReadOptions& options);
+
 WeightsFile load_weights_file(const std::string& path, const WeightsReadOptions& options) {
     silence_hdf5();
     if (!std::filesystem::exists(path)) throw InputError(path + ": no such weights file");
+    return read_unchanged(path, "weights file", [&] { return load_weights_file_once(path, options); });
+}
+
+static WeightsFile load_weights_file_once(const std::string& path, const WeightsReadOptions& options) {
     WeightsFile w;
     w.file = path;
     try {

@@ -10,6 +10,7 @@
 
 #include "util/did_you_mean.hpp"
 #include "util/error.hpp"
+#include "util/file_stamp.hpp"
 
 namespace hls4pc::io {
 
@@ -69,21 +70,34 @@ void check_tree(const YAML::Node& n, const std::string& name, const std::string&
 
 }  // namespace
 
+namespace {
+std::string read_config_text(const std::string& path);
+}
+
 ConfigNode ConfigNode::load(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw InputError(path + ": is a directory, expected a YAML or JSON configuration file");
+    const std::string text =
+        read_unchanged(path, "configuration file", [&] { return read_config_text(path); });
+    return parse(text, path);
+}
+
+namespace {
+
+std::string read_config_text(const std::string& path) {
+    std::error_code ec;
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open the configuration file");
     const auto size = std::filesystem::file_size(path, ec);
-    if (!ec && size > kMaxConfigBytes)
+    if (!ec && size > ConfigNode::kMaxConfigBytes)
         throw InputError(path + ": " + std::to_string(size) + " bytes, expected a configuration file of at most " +
-                         std::to_string(kMaxConfigBytes) + " bytes");
+                         std::to_string(ConfigNode::kMaxConfigBytes) + " bytes");
     // Read at most one byte more than the limit: a device or pipe (/dev/zero) has no size.
     std::string text;
     try {
         char buf[1 << 16];
-        while (text.size() <= kMaxConfigBytes && in.read(buf, sizeof buf).gcount() > 0) {
+        while (text.size() <= ConfigNode::kMaxConfigBytes && in.read(buf, sizeof buf).gcount() > 0) {
             text.append(buf, (std::size_t)in.gcount());
             if (!in) break;
         }
@@ -91,16 +105,18 @@ ConfigNode ConfigNode::load(const std::string& path) {
         throw InputError(path + ": cannot read the configuration file (" + e.what() + ")");
     }
     if (in.bad()) throw InputError(path + ": cannot read the configuration file");
-    if (text.size() > kMaxConfigBytes)
-        throw InputError(path + ": more than " + std::to_string(kMaxConfigBytes) +
-                         " bytes, expected a configuration file of at most " + std::to_string(kMaxConfigBytes) + " bytes");
-    return parse(text, path);
+    if (text.size() > ConfigNode::kMaxConfigBytes)
+        throw InputError(path + ": more than " + std::to_string(ConfigNode::kMaxConfigBytes) +
+                         " bytes, expected a configuration file of at most " + std::to_string(ConfigNode::kMaxConfigBytes) + " bytes");
+    return text;
 }
 
+}  // namespace
+
 ConfigNode ConfigNode::parse(const std::string& text, const std::string& name) {
-    if (text.size() > kMaxConfigBytes)
+    if (text.size() > ConfigNode::kMaxConfigBytes)
         throw InputError(name + ": " + std::to_string(text.size()) + " bytes, expected a configuration file of at most " +
-                         std::to_string(kMaxConfigBytes) + " bytes");
+                         std::to_string(ConfigNode::kMaxConfigBytes) + " bytes");
     if (text.find('\0') != std::string::npos)
         throw InputError(name + ": contains a NUL byte at offset " + std::to_string(text.find('\0')) +
                          ", expected a YAML or JSON text file");

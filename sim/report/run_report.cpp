@@ -63,9 +63,9 @@ Throughput throughput_of(const RunSummary& s) {
 }
 
 std::int64_t predicted_of(const RunSummary& s, std::size_t f) {
-    return s.sim ? s.sim->frames[f].predicted : s.functional[f].predicted;
+    return s.sim ? s.sim->frames[f].predicted : (*s.functional)[f].predicted;
 }
-std::size_t frame_count(const RunSummary& s) { return s.sim ? s.sim->frames.size() : s.functional.size(); }
+std::size_t frame_count(const RunSummary& s) { return s.sim ? s.sim->frames.size() : s.functional ? s.functional->size() : 0; }
 
 std::string endpoint_name(const graph::Graph& g, int stage, const char* io) {
     return stage >= 0 ? g.stages[(std::size_t)stage].name : io;
@@ -227,13 +227,13 @@ json run_report_json(const RunSummary& s) {
             fr["scores"] = ft.scores;
         } else {
             std::uint64_t ov = 0, hz = 0;
-            for (const auto& c : s.functional[f].counters) {
+            for (const auto& c : (*s.functional)[f].counters) {
                 ov += c.total_overflows();
                 for (const auto& [k, v] : c.hazards) hz += v;
             }
             fr["overflows"] = ov;
             fr["knn_inf_hazards"] = hz;
-            fr["scores"] = s.functional[f].scores;
+            fr["scores"] = (*s.functional)[f].scores;
         }
         j["frames"].push_back(fr);
     }
@@ -248,8 +248,8 @@ json run_report_json(const RunSummary& s) {
     std::vector<functional::StageCounters> per_stage(g.stages.size());
     if (s.sim)
         for (std::size_t i = 0; i < g.stages.size(); ++i) per_stage[i] = s.sim->stages[i].counters;
-    else
-        for (const auto& fr : s.functional)
+    else if (s.functional)
+        for (const auto& fr : *s.functional)
             for (std::size_t i = 0; i < g.stages.size(); ++i) per_stage[i].add(fr.counters[i]);
     std::uint64_t total_ov = 0, total_hz = 0;
     json ov_stages = json::object();
@@ -439,8 +439,8 @@ void print_run_report(std::ostream& o, const RunSummary& s) {
         for (const auto& n2 : s.estimate.stages[i].notes) o << wrap(n2, "note: " + g.stages[i].name + ": ", "      ");
     if (s.sim)
         for (const auto& f : s.sim->frames) hz += f.hazards;
-    else
-        for (const auto& fr : s.functional)
+    else if (s.functional)
+        for (const auto& fr : *s.functional)
             for (const auto& c : fr.counters)
                 for (const auto& [k, v] : c.hazards) hz += v;
     if (hz)

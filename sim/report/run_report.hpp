@@ -24,7 +24,9 @@ struct RunSummary {
     std::vector<std::int64_t> labels;  // true labels, when the data has them
     timing::Estimate estimate;
     std::optional<systemc::SimResult> sim;               // systemc mode
-    std::vector<functional::FrameResult> functional;     // functional mode
+    // Functional mode: every frame's result, held by the run (the accuracy run's, not a
+    // copy: a run over many clouds holds them once); empty otherwise.
+    const std::vector<functional::FrameResult>* functional = nullptr;
     std::string fifo_sizing;  // how depths and min depths were found
     double wall_seconds = 0;
     const accuracy::Evaluation* evaluation = nullptr;  // accuracy runs (a data set)

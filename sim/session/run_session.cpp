@@ -167,7 +167,8 @@ std::vector<std::uint64_t> simulate_frames(const RunOptions& o, const graph::Gra
     so.frames = frames.size();
     so.clouds = &frames;
     so.vcd = result.vcd.get();
-    so.capture_frames = o.capture_streams ? frames.size() : 0;
+    so.stream_sink = o.stream_sink ? o.stream_sink(g, frames.size(), "systemc") : nullptr;
+    so.stream_frames = frames.size();
     so.max_cycles = o.max_cycles ? o.max_cycles
                                  : 20 * (s.estimate.latency_cycles + frames.size() * s.estimate.cycles_per_frame) +
                                        1000000;
@@ -209,7 +210,6 @@ std::vector<std::uint64_t> simulate_frames(const RunOptions& o, const graph::Gra
                        "; min depths not searched (--no-fifo-search)";
     }
     if (o.size_depths) result.sized_depths = std::move(sized);
-    result.streams = std::move(r.captured_streams);
     s.sim = std::move(r);
     return depths;
 }
@@ -291,11 +291,17 @@ RunResult run_session(RunOptions o) {
         s.mode = "functional";
         if (sweep_only)
             s.no_systemc_reason = "--sweep-precision runs no SystemC frames unless asked; --frames N simulates them too";
-        s.functional = accuracy_run ? result.evaluation->fixed : functional::run_functional(g, frames, o.threads);
-        if (o.capture_streams) {
-            result.streams.resize(frames.size());
+        if (!accuracy_run)
+            result.functional_frames = std::make_unique<const std::vector<functional::FrameResult>>(
+                functional::run_functional(g, frames, o.threads));
+        s.functional = accuracy_run ? &result.evaluation->fixed : result.functional_frames.get();
+        if (graph::StreamSink* sink = o.stream_sink ? o.stream_sink(g, frames.size(), "functional") : nullptr) {
             functional::FunctionalPipeline pipeline(g);
-            for (std::size_t f = 0; f < frames.size(); ++f) pipeline.run_frame(frames[f], &result.streams[f]);
+            std::vector<kernels::Frame> streams;
+            for (std::size_t f = 0; f < frames.size(); ++f) {
+                pipeline.run_frame(frames[f], &streams);
+                for (std::size_t c = 0; c < streams.size(); ++c) sink->stream_done(f, c, std::move(streams[c]));
+            }
         }
         s.fifo_sizing = "no FIFOs in a functional run";
     } else {

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,6 +20,7 @@
 #include "accuracy/evaluation.hpp"
 #include "accuracy/metrics.hpp"
 #include "graph/graph.hpp"
+#include "graph/stream_sink.hpp"
 #include "kernels/kernel_common.hpp"
 #include "report/accuracy_report.hpp"
 #include "report/resources_report.hpp"
@@ -44,7 +46,10 @@ struct RunOptions {
     std::uint64_t subsample_seed = 0;
     bool functional = false;  // bit-exact outputs only, no SystemC timing
     int threads = (int)std::max(1u, std::thread::hardware_concurrency());  // of the accuracy run
-    bool capture_streams = false;  // keep every stream of the timed frames (RunResult::streams)
+    // Every stream of the timed frames: called once the graph is built, with it, the number
+    // of timed frames and the path that runs them ("systemc", "functional"); the sink it
+    // returns (the caller's) receives each stream as the run goes (run --dump-dir).
+    std::function<graph::StreamSink*(const graph::Graph&, std::uint64_t frames, const std::string& source)> stream_sink;
     bool vcd = false;              // trace FIFO occupancy and stage states (RunResult::vcd)
     bool vcd_clock = false;        // with a clk variable: two value changes a cycle (trace/vcd_writer.hpp)
     bool fifo_search = true;       // search each FIFO's smallest depth (SystemC runs)
@@ -84,10 +89,12 @@ struct RunResult {
     // Held by pointer so that `summary`, which points at them, stays valid when the result moves.
     std::unique_ptr<const graph::Graph> graph;
     std::unique_ptr<const accuracy::Evaluation> evaluation;  // accuracy runs (a data set), else null
+    // A functional run without a data set: its frames (summary.functional points here or
+    // at evaluation->fixed).
+    std::unique_ptr<const std::vector<functional::FrameResult>> functional_frames;
     report::RunSummary summary;                 // the timing and bits (its mode: "systemc" or "functional")
     report::ResourceReport resources;           // at the run's FIFO depths and throughput
     std::vector<report::SweepRow> precision_sweep;
-    std::vector<std::vector<kernels::Frame>> streams;  // capture_streams: [frame][channel] of the timed frames
     std::unique_ptr<trace::VcdWriter> vcd;             // the `vcd` option: the SystemC run's trace
     std::optional<SizedFifoDepths> sized_depths;        // size_depths, SystemC runs (a functional run has no FIFOs)
 };

@@ -25,11 +25,21 @@ kernels::Frame FifoChannel::spare() {
     return f;
 }
 
+void FifoChannel::flush_tap() {
+    if (!tap_open_) return;
+    tap_open_ = false;
+    tap_sink_->stream_done(tap_frame_, tap_channel_, std::move(tap_values_));
+    tap_values_ = kernels::Frame();
+}
+
 void FifoChannel::enqueue(std::uint32_t frame, kernels::Frame&& values) {
-    if (tap_ && frame < tap_frames_kept_) {
-        if (tap_->size() <= frame) tap_->resize(frame + 1);
-        auto& f = (*tap_)[frame];
-        f.insert(f.end(), values.begin(), values.end());
+    if (tap_sink_) {
+        if (tap_open_ && frame != tap_frame_) flush_tap();
+        if (frame < tap_frames_kept_) {
+            tap_open_ = true;
+            tap_frame_ = frame;
+            tap_values_.insert(tap_values_.end(), values.begin(), values.end());
+        }
     }
     tokens_.push_back(std::move(values));
     occupancy_ += (std::uint64_t)words_per_token_;

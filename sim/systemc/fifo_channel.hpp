@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "graph/stream_sink.hpp"
 #include "kernels/kernel_common.hpp"
 #include "systemc/activity.hpp"
 #include "systemc/occupancy_profile.hpp"
@@ -60,12 +61,15 @@ public:
     void trace_end() {
         if (vcd_ && trace_last_ != trace_peak_) vcd_->change(trace_cycle_ + 1, vcd_var_, trace_last_);
     }
-    // Keep a copy of the values of every token of the frames below `frames_kept` (frame f
-    // appended to (*tap)[f]): for dumps and the classifier's scores.
-    void tap(std::vector<kernels::Frame>* per_frame, std::uint64_t frames_kept) {
-        tap_ = per_frame;
+    // Hand `sink` a copy of the values of each frame below `frames_kept` (as graph channel
+    // `channel`), each once the channel has carried it whole: when the next frame's first
+    // token comes, or at flush_tap() after the run. At most one frame's values are held.
+    void tap(graph::StreamSink* sink, std::size_t channel, std::uint64_t frames_kept) {
+        tap_sink_ = sink;
+        tap_channel_ = channel;
         tap_frames_kept_ = frames_kept;
     }
+    void flush_tap();
 
 private:
     bool fits() const { return occupancy_ == 0 || depth_ == 0 || occupancy_ + (std::uint64_t)words_per_token_ <= depth_; }
@@ -105,8 +109,12 @@ private:
     trace::VcdWriter* vcd_ = nullptr;
     int vcd_var_ = -1;
     std::uint64_t trace_cycle_ = 0, trace_peak_ = 0, trace_last_ = 0;  // traced(): this cycle's peak, its last value
-    std::vector<kernels::Frame>* tap_ = nullptr;
+    graph::StreamSink* tap_sink_ = nullptr;
+    std::size_t tap_channel_ = 0;
     std::uint64_t tap_frames_kept_ = 0;
+    bool tap_open_ = false;  // tap_values_ holds frame tap_frame_
+    std::uint32_t tap_frame_ = 0;
+    kernels::Frame tap_values_;
 };
 
 }  // namespace hls4pc::systemc

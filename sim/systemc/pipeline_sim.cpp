@@ -72,6 +72,23 @@ std::string describe_wait(const Activity& a, std::uint64_t words_per_token_hint)
     return o.str();
 }
 
+// The classifier's scores of every frame, for the result, and a copy of the first frames'
+// to the caller's sink beside the other channels.
+class ScoreTap final : public graph::StreamSink {
+public:
+    ScoreTap(std::vector<kernels::Frame>& scores, graph::StreamSink* forward, std::uint64_t forward_frames)
+        : scores_(scores), forward_(forward), forward_frames_(forward_frames) {}
+    void stream_done(std::uint64_t frame, std::size_t channel, kernels::Frame&& values) noexcept override {
+        if (forward_ && frame < forward_frames_) forward_->stream_done(frame, channel, kernels::Frame(values));
+        if (frame < scores_.size()) scores_[frame] = std::move(values);
+    }
+
+private:
+    std::vector<kernels::Frame>& scores_;
+    graph::StreamSink* forward_;
+    std::uint64_t forward_frames_;
+};
+
 }  // namespace
 
 SimResult simulate(const graph::Graph& g, const std::vector<std::uint64_t>& depths, const SimOptions& opt) {
@@ -85,11 +102,13 @@ SimResult simulate(const graph::Graph& g, const std::vector<std::uint64_t>& dept
         const auto& c = g.channels[i];
         fifos.push_back(std::make_unique<FifoChannel>(c.name, c.words_per_token, depths[i]));
     }
-    std::vector<std::vector<kernels::Frame>> taps(g.channels.size());
+    std::vector<kernels::Frame> scores(opt.frames);
+    graph::StreamSink* const streams = with_data ? opt.stream_sink : nullptr;
+    ScoreTap score_tap(scores, streams, opt.stream_frames);
     if (with_data) {
-        fifos[g.score_channel]->tap(&taps[g.score_channel], opt.frames);
-        for (std::size_t i = 0; opt.capture_frames && i < g.channels.size(); ++i)
-            if ((int)i != g.score_channel) fifos[i]->tap(&taps[i], opt.capture_frames);
+        fifos[g.score_channel]->tap(&score_tap, (std::size_t)g.score_channel, opt.frames);
+        for (std::size_t i = 0; streams && i < g.channels.size(); ++i)
+            if ((int)i != g.score_channel) fifos[i]->tap(streams, i, opt.stream_frames);
     }
 
     auto source = std::make_unique<SourceModule>("source", timing::source_schedule(g), fifos[g.input_channel].get(),
@@ -210,13 +229,10 @@ SimResult simulate(const graph::Graph& g, const std::vector<std::uint64_t>& dept
             for (const auto& [k, v] : m->frame_counters(f).hazards) result.frames[f].hazards += v;
         }
     if (with_data) {
-        auto& sc = taps[g.score_channel];
-        for (std::size_t f = 0; f < result.frames.size() && f < sc.size(); ++f) result.frames[f].scores = sc[f];
-        const std::uint64_t kept = std::min(opt.capture_frames, (std::uint64_t)result.frames.size());
-        result.captured_streams.assign(kept, std::vector<kernels::Frame>(g.channels.size()));
-        for (std::uint64_t f = 0; f < kept; ++f)
-            for (std::size_t i = 0; i < g.channels.size(); ++i)
-                if (f < taps[i].size()) result.captured_streams[f][i] = taps[i][f];
+        // A stuck run's last frames are partial: only the scores (its diagnosis shows them).
+        for (std::size_t i = 0; i < fifos.size(); ++i)
+            if ((int)i == g.score_channel || result.completed) fifos[i]->flush_tap();
+        for (std::size_t f = 0; f < result.frames.size(); ++f) result.frames[f].scores = std::move(scores[f]);
     }
     if (with_data) {
         auto& kept = kept_kernels();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "graph/graph.hpp"
+#include "graph/stream_sink.hpp"
 #include "systemc/sim_result.hpp"
 #include "trace/vcd_writer.hpp"
 
@@ -18,7 +19,10 @@ struct SimOptions {
     // no values and no kernel runs (the latency models do not depend on the data).
     const std::vector<kernels::Frame>* clouds = nullptr;
     trace::VcdWriter* vcd = nullptr;  // FIFO occupancy and stage states
-    std::uint64_t capture_frames = 0;  // keep every channel's values of the first N frames
+    // Every channel's values of the first `stream_frames` frames, each handed over once the
+    // channel has carried the frame whole (dumps written as the run goes); with clouds only.
+    graph::StreamSink* stream_sink = nullptr;
+    std::uint64_t stream_frames = 0;
     std::uint64_t max_cycles = 0;      // 0 = until done or stuck
 };
 

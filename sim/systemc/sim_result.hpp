@@ -85,8 +85,6 @@ struct SimResult {
     std::vector<StageStats> stages;
     std::vector<FifoStats> fifos;
     std::vector<FrameTiming> frames;
-    // [frame][channel]: every channel's values of the first SimOptions::capture_frames frames
-    std::vector<std::vector<std::vector<std::int64_t>>> captured_streams;
 
     // Steady-state cycles between frame completions (the mean interval after the first
     // frame; the latency when only one frame ran).

@@ -17,6 +17,7 @@
 
 #include "support/run_cli.hpp"
 #include "support/scratch.hpp"
+#include "support/tree_snapshot.hpp"
 #include "support/spawn_cli.hpp"
 
 namespace fs = std::filesystem;
@@ -25,19 +26,6 @@ using testsupport::ScratchDir;
 using testsupport::slurp;
 
 namespace {
-
-// The output's contents: relative path -> bytes ("" key: the output itself when a file).
-std::map<std::string, std::string> contents(const fs::path& out) {
-    std::map<std::string, std::string> s;
-    if (!fs::exists(out)) return s;
-    if (!fs::is_directory(out)) {
-        s[""] = slurp(out.string());
-        return s;
-    }
-    for (const auto& e : fs::recursive_directory_iterator(out))
-        s[fs::relative(e.path(), out).string()] = e.is_directory() ? "<dir>" : slurp(e.path().string());
-    return s;
-}
 
 std::vector<std::string> words(const std::string& command, const std::string& out) {
     std::vector<std::string> w;
@@ -81,17 +69,17 @@ TEST_CASE("kill -9 at random moments of a writer: the earlier output intact or t
             REQUIRE(res.exit_code == 0);
         };
         run_to_end(w.next);
-        const auto next = contents(out);
+        const auto next = testsupport::tree_snapshot(out);
         const auto t0 = std::chrono::steady_clock::now();
         run_to_end(w.earlier);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const auto earlier = contents(out);
+        const auto earlier = testsupport::tree_snapshot(out);
         REQUIRE(earlier != next);
         REQUIRE(!earlier.empty());
 
         for (int t = 0; t < kTrialsPerWriter; ++t) {
             run_to_end(w.earlier);
-            REQUIRE(contents(out) == earlier);
+            REQUIRE(testsupport::tree_snapshot(out) == earlier);
             // Delays over 1.2x a whole run: the last ones kill a writer that has finished.
             const auto delay = std::chrono::duration<double>(std::uniform_real_distribution<double>(0, 1.2 * seconds)(rng));
             const pid_t pid = testsupport::spawn_cli(words(w.next, out), dir.file("err.txt"));
@@ -99,7 +87,7 @@ TEST_CASE("kill -9 at random moments of a writer: the earlier output intact or t
             kill(pid, SIGKILL);
             int status = 0;
             waitpid(pid, &status, 0);
-            const auto now = contents(out);
+            const auto now = testsupport::tree_snapshot(out);
             INFO("trial " << t << ", killed after " << delay.count() << " s of a " << seconds << " s run");
             CHECK((now == earlier || now == next));
             kept_earlier += now == earlier;

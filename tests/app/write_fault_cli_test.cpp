@@ -13,6 +13,7 @@
 
 #include "support/run_cli.hpp"
 #include "support/scratch.hpp"
+#include "support/tree_snapshot.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
@@ -22,28 +23,6 @@ using testsupport::shell_word;
 using testsupport::slurp;
 
 namespace {
-
-// Every entry under `root`: relative path -> contents ("<dir>" for directories).
-std::map<std::string, std::string> snapshot(const fs::path& root) {
-    std::map<std::string, std::string> s;
-    for (const auto& e : fs::recursive_directory_iterator(root)) {
-        const std::string rel = fs::relative(e.path(), root).string();
-        s[rel] = e.is_directory() ? "<dir>" : slurp(e.path().string());
-    }
-    return s;
-}
-
-// What changed between two snapshots, for the failure message.
-std::string difference(const std::map<std::string, std::string>& a, const std::map<std::string, std::string>& b) {
-    std::string d;
-    for (const auto& [k, v] : a)
-        if (!b.count(k)) d += "  gone: " + k + "\n";
-        else if (b.at(k) != v) d += "  changed: " + k + " (" + std::to_string(v.size()) + " -> " +
-                                   std::to_string(b.at(k).size()) + " bytes)\n";
-    for (const auto& [k, v] : b)
-        if (!a.count(k)) d += "  new: " + k + " (" + std::to_string(v.size()) + " bytes)\n";
-    return d;
-}
 
 struct Writer {
     const char* name;
@@ -129,15 +108,15 @@ TEST_CASE("every writer under ENOSPC and EDQUOT: exit 2 naming the output, the d
             } else {
                 std::ofstream(out) << "the earlier " << w.output << "\n";
             }
-            const auto before = snapshot(faulty);
+            const auto before = testsupport::tree_snapshot(faulty);
             const auto r = testsupport::run_cli_env(fault_env(faulty, err, after_bytes), command);
             INFO(r.err);
             CHECK(r.exit_code == 2);
             CHECK_THAT(r.err, Contains(w.output));
             if (w.says_why)
                 CHECK_THAT(r.err, Contains(std::string(err) == "ENOSPC" ? "No space left on device" : "Disk quota exceeded"));
-            const auto after = snapshot(faulty);
-            INFO("the faulty directory changed:\n" << difference(before, after));
+            const auto after = testsupport::tree_snapshot(faulty);
+            INFO("the faulty directory changed:\n" << testsupport::tree_difference(before, after));
             CHECK(after == before);
             ++checked;
         }
@@ -173,15 +152,15 @@ TEST_CASE("every writer refuses an output it cannot make, before its run: read-o
             const std::string env = std::string(p.what) == "read-only"
                                         ? fault_env(dir.file("ro"), "ENOSPC", 0) + " HLS4PC_FAULT_READ_ONLY=1"
                                         : "";
-            const auto before = snapshot(dir.path);
+            const auto before = testsupport::tree_snapshot(dir.path);
             const auto r = testsupport::run_cli_env(env, expand(w.command, shell_word(out), aux.string()));
             INFO(r.err);
             CHECK(r.exit_code == 2);
             CHECK_THAT(r.err, Contains(w.output));
             CHECK_THAT(r.err, Contains(p.reason));
             CHECK_THAT(r.err, !Contains("simulating"));  // refused before the run
-            const auto after = snapshot(dir.path);
-            INFO("changed:\n" << difference(before, after));
+            const auto after = testsupport::tree_snapshot(dir.path);
+            INFO("changed:\n" << testsupport::tree_difference(before, after));
             CHECK(after == before);
             ++checked;
         }

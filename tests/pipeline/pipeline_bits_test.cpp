@@ -11,6 +11,7 @@
 #include "pipeline/pipeline_fixtures.hpp"
 #include "systemc/fifo_sizing.hpp"
 #include "systemc/pipeline_sim.hpp"
+#include "support/stream_collector.hpp"
 
 using namespace hls4pc;
 
@@ -67,26 +68,35 @@ TEST_CASE("output bits do not depend on FIFO depths", "[pipeline][bits]") {
     CHECK(cycle_counts.size() > 1);  // the depths did change the timing
 }
 
-TEST_CASE("the frame-0 streams of a run are the functional path's streams", "[pipeline][bits]") {
+TEST_CASE("a run hands over each stream of the first frames as it goes, the functional path's values", "[pipeline][bits]") {
     testsupport::ScratchDir dir("bits-streams");
     const auto g = testsupport::build_from_yaml(dir, testsupport::tiny_model_yaml(), testsupport::tiny_hw_yaml());
-    const auto clouds = io::synthetic_clouds(2, g.points, g.point_format, 5);
-    std::vector<kernels::Frame> streams;
-    functional::FunctionalPipeline(g).run_frame(clouds[0], &streams);
+    const auto clouds = io::synthetic_clouds(4, g.points, g.point_format, 5);
+    functional::FunctionalPipeline pipeline(g);
+    std::vector<std::vector<kernels::Frame>> expected(2);
+    for (std::size_t f = 0; f < 2; ++f) pipeline.run_frame(clouds[f], &expected[f]);
+    testsupport::StreamCollector sink(2, g.channels.size());
     systemc::SimOptions o;
-    o.frames = 2;
+    o.frames = 4;
     o.clouds = &clouds;
-    o.capture_frames = 1;
+    o.stream_sink = &sink;
+    o.stream_frames = 2;
     const auto r = systemc::simulate(g, systemc::resolve_depths(g), o);
     REQUIRE(r.completed);
-    REQUIRE(r.captured_streams.size() == 1);
-    REQUIRE(r.captured_streams[0].size() == g.channels.size());
-    for (std::size_t i = 0; i < g.channels.size(); ++i) {
-        INFO(g.channels[i].name);
-        CHECK(r.captured_streams[0][i] == streams[i]);
-        CHECK(r.captured_streams[0][i].size() == g.channels[i].tokens_per_frame * g.channels[i].values_per_token);
-    }
-    CHECK(r.captured_streams[0][g.input_channel] == clouds[0]);
+    CHECK(sink.misuse.empty());
+    CHECK(sink.calls == 2 * g.channels.size());  // frames 2 and 3 not handed over
+    const double end_ns = (double)r.end_cycle * 1e3 / g.clock_mhz;
+    for (std::size_t f = 0; f < 2; ++f)
+        for (std::size_t i = 0; i < g.channels.size(); ++i) {
+            INFO("frame " << f << " channel " << g.channels[i].name);
+            CHECK(sink.streams[f][i] == expected[f][i]);
+            CHECK(sink.streams[f][i].size() == g.channels[i].tokens_per_frame * g.channels[i].values_per_token);
+            // Handed over while the run goes (frame 2 follows), not collected to the end.
+            CHECK(sink.handed_at_ns[f][i] >= 0);
+            CHECK(sink.handed_at_ns[f][i] < end_ns);
+        }
+    CHECK(sink.streams[0][g.input_channel] == clouds[0]);
+    for (std::size_t f = 0; f < 4; ++f) CHECK(r.frames[f].scores == pipeline.run_frame(clouds[f]).scores);
 }
 
 TEST_CASE("a second simulation reuses the first one's MVAU kernels only for the same weights", "[pipeline][bits]") {

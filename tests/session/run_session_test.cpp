@@ -8,6 +8,7 @@
 #include "io/dataset.hpp"
 #include "io/synthetic_clouds.hpp"
 #include "session/run_session.hpp"
+#include "support/stream_collector.hpp"
 #include "timing/estimate.hpp"
 
 using namespace hls4pc;
@@ -18,7 +19,12 @@ TEST_CASE("run_session: a functional accuracy run on the bundled data", "[sessio
     o.limit = 4;
     o.frames = 1;
     o.threads = 2;
-    o.capture_streams = true;
+    std::optional<testsupport::StreamCollector> sink;
+    std::string sink_source;
+    o.stream_sink = [&](const graph::Graph& g, std::uint64_t frames, const std::string& source) {
+        sink_source = source;
+        return &sink.emplace(frames, g.channels.size());
+    };
     const session::RunResult r = session::run_session(o);
     REQUIRE_FALSE(r.float_reference);
     REQUIRE(r.graph);
@@ -39,16 +45,23 @@ TEST_CASE("run_session: a functional accuracy run on the bundled data", "[sessio
     CHECK(r.evaluation->fixed_metrics.samples == 4);
     std::uint64_t overflows = 0;
     const auto expected = functional::run_functional(g, accuracy::quantize_clouds(data.clouds, g.point_format, &overflows), 1);
-    REQUIRE(r.summary.functional.size() == 4);
+    REQUIRE(r.summary.functional);
+    REQUIRE(r.summary.functional->size() == 4);
     for (std::size_t f = 0; f < 4; ++f) {
         INFO("cloud " << f);
-        CHECK(r.summary.functional[f].scores == expected[f].scores);
-        CHECK(r.summary.functional[f].predicted == expected[f].predicted);
+        CHECK((*r.summary.functional)[f].scores == expected[f].scores);
+        CHECK((*r.summary.functional)[f].predicted == expected[f].predicted);
     }
-    // One frame's streams captured (the dump directory's content), the input stream first.
-    REQUIRE(r.streams.size() == 1);
-    REQUIRE(r.streams[0].size() == g.channels.size());
-    CHECK(r.streams[0][(std::size_t)g.input_channel].size() == 512 * 3);
+    // One frame's streams handed over (the dump directory's content), the input stream among them.
+    REQUIRE(sink);
+    CHECK(sink_source == "functional");
+    CHECK(sink->misuse.empty());
+    REQUIRE(sink->streams.size() == 1);
+    CHECK(sink->calls == g.channels.size());
+    CHECK(sink->streams[0][(std::size_t)g.input_channel].size() == 512 * 3);
+    std::vector<kernels::Frame> direct;
+    functional::FunctionalPipeline(g).run_frame(accuracy::quantize_clouds({data.clouds[0]}, g.point_format, &overflows)[0], &direct);
+    CHECK(sink->streams[0] == direct);
 
     // Timing and resources of a functional run come from the estimate.
     const timing::Estimate e = timing::estimate(g);
@@ -75,7 +88,6 @@ TEST_CASE("run_session: SystemC frames of synthetic clouds agree with the functi
     const systemc::SimResult& sim = *r.summary.sim;
     REQUIRE(sim.completed);
     REQUIRE(sim.frames.size() == 2);
-    CHECK(r.streams.empty());  // not asked for
 
     std::uint64_t overflows = 0;
     const auto clouds = io::synthetic_float_clouds(2, 512, o.data_seed);

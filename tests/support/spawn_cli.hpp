@@ -9,6 +9,8 @@
 #include <signal.h>
 #include <spawn.h>
 #include <string>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
 
@@ -47,6 +49,19 @@ inline pid_t spawn_cli(const std::vector<std::string>& args, const std::string& 
     posix_spawnattr_destroy(&at);
     REQUIRE(rc == 0);
     return pid;
+}
+
+// How a child run ended and the most memory it held (its peak resident set).
+struct ChildPeak {
+    int exit_code = -1;  // -1: ended by a signal
+    long peak_rss_kib = 0;
+};
+inline ChildPeak run_cli_peak(const std::vector<std::string>& args, const std::string& err_file) {
+    const pid_t pid = spawn_cli(args, err_file);
+    int status = 0;
+    struct rusage ru {};
+    REQUIRE(wait4(pid, &status, 0, &ru) == pid);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ru.ru_maxrss};
 }
 
 // Names under `dir` that look like a staging path of some process.
