@@ -6,10 +6,6 @@
 // wait4), on a procedural data set of 10,000 clouds of 1,024 points made first (~110 MB
 // in a temporary directory, removed after). Prints a table; exits 1 if a bound is passed.
 // Run: bench/run build memory (or build/bench/bench-memory). About 4 minutes on 2 cores.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -19,8 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "../tests/support/child_process.hpp"
+
 extern "C" int sc_main(int, char**) { return 0; }
-extern char** environ;
 
 namespace {
 
@@ -38,23 +35,11 @@ struct Peak {
 Peak run(const std::vector<std::string>& args) {
     std::vector<std::string> all{HLS4PC_CLI};
     all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
     const auto t0 = std::chrono::steady_clock::now();
-    pid_t pid = -1;
+    const testsupport::ChildPeak c = testsupport::wait_child_peak(testsupport::spawn_child(all, "/dev/null"));
     Peak p;
-    if (posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ) != 0) return p;
-    posix_spawn_file_actions_destroy(&fa);
-    int status = 0;
-    struct rusage ru {};
-    if (wait4(pid, &status, 0, &ru) != pid) return p;
-    p.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    p.mib = (double)ru.ru_maxrss / 1024.0;
+    p.exit_code = c.waited ? c.exit_code : -1;
+    p.mib = (double)c.peak_rss_kib / 1024.0;
     p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return p;
 }

@@ -26,6 +26,8 @@
 #include "graph/model_spec.hpp"
 #include "io/dataset.hpp"
 #include "io/hdf5_errors.hpp"
+#include "io/hls_report.hpp"
+#include "io/utilization_report.hpp"
 #include "io/yaml_config.hpp"
 #include "util/error.hpp"
 
@@ -311,6 +313,57 @@ inline int dataset_target(const std::uint8_t* data, std::size_t size) {
             if (c.size() != (std::size_t)o.points * 3) finding("dataset: a cloud of the wrong size");
         for (int l : ds.labels)
             if (l < 0 || l >= o.classes) finding("dataset: a label outside [0, classes)");
+    });
+    return 0;
+}
+
+// --- tool reports ---------------------------------------------------------------------------
+// Byte 0 picks the reader — a csynth.xml, a cosim report, a Vivado utilization report, FINN's
+// post-synthesis resources JSON — and the rest is the file, written where the reader reads it
+// (under the name the tools give it). A csynth.xml that reads must write back and read again.
+inline int reports_target(const std::uint8_t* data, std::size_t size) {
+    ByteReader r(data, size);
+    const int which = r.byte() % 4;
+    static const char* const names[] = {"csynth.xml", "top_cosim.rpt", "utilization_hier.rpt", "post_synth_resources.json"};
+    const std::string path = fuzz_scratch_file(names[which]);
+    {
+        std::ofstream out(path, std::ios::binary | std::ios::trunc);
+        out.write((const char*)r.rest(), (std::streamsize)r.left());
+    }
+    expect_only_input_errors("reports", [&] {
+        switch (which) {
+            case 0: {
+                const auto modules = io::read_csynth_modules(path);
+                if (modules.empty()) finding("reports: a csynth.xml read as no module at all");
+                for (const auto layout : {io::ReportLayout::VivadoHls2019_2, io::ReportLayout::VitisHls2022_2}) {
+                    std::string xml;
+                    try {
+                        xml = io::write_csynth_xml(modules.front(), layout);
+                    } catch (const InputError&) {
+                        continue;  // a loop name no XML element can carry: refused, as documented
+                    }
+                    const std::string again = fuzz_scratch_file("rewritten_csynth.xml");
+                    {
+                        std::ofstream out(again, std::ios::binary | std::ios::trunc);
+                        out << xml;
+                    }
+                    try {
+                        const auto back = io::read_csynth_modules(again);
+                        const auto& a = modules.front();
+                        const auto& b = back.front();
+                        if (a.latency.min != b.latency.min || a.latency.max != b.latency.max ||
+                            a.interval.min != b.interval.min || a.interval.max != b.interval.max)
+                            finding("reports: csynth.xml write -> read changed the latency or interval");
+                    } catch (const InputError& e) {
+                        finding(std::string("reports: a csynth.xml we wrote does not read back: ") + e.what());
+                    }
+                }
+                break;
+            }
+            case 1: (void)io::read_cosim(path); break;
+            case 2: (void)io::read_utilization_report(path); break;
+            default: (void)io::read_finn_post_synth(path); break;
+        }
     });
     return 0;
 }

@@ -149,7 +149,7 @@ ProceduralSummary write_procedural_dataset(const std::string& out_dir, const Pro
     const std::size_t n_test = (std::size_t)o.classes * (std::size_t)o.test_per_class;
     const int train_files = files_for("train", n_train, o.files_per_split);
     const int test_files = files_for("test", n_test, o.files_per_split);
-    H5::Exception::dontPrint();
+    silence_hdf5();
 
     if (out_dir.empty()) throw_bad_value("--out", out_dir, "a directory");
     fs::path out = fs::path(out_dir).lexically_normal();

@@ -111,6 +111,36 @@ TEST_CASE("make-dataset interrupted by SIGINT or SIGTERM removes D.tmp.<pid> and
     CHECK(leftovers(dir.path).empty());
 }
 
+TEST_CASE("an accuracy run and a long SystemC run end within a second of SIGINT", "[cli][interrupt]") {
+    testsupport::ScratchDir dir("interrupt-timing");
+    const std::string err = dir.file("err.txt");
+    struct LongRun {
+        const char* name;
+        std::vector<std::string> args;
+    };
+    // Each is signalled half a second after the graph is built (the log's "N stages" line):
+    // the accuracy run is then in its pass over 200 clouds (5 s or more), the SystemC run
+    // in its 4000 frames (minutes).
+    const std::vector<LongRun> runs = {
+        {"accuracy run", {"run", "--data", std::string(HLS4PC_SOURCE_DIR) + "/data/procedural40", "--frames", "1",
+                          "--no-fifo-search"}},
+        {"SystemC run", {"run", "--synthetic", "--frames", "4000", "--no-fifo-search"}},
+    };
+    for (const auto& r : runs) {
+        INFO(r.name);
+        const pid_t pid = spawn_cli(r.args, err);
+        REQUIRE(wait_until(pid, [&] { return testsupport::slurp(err).find(" stages, ") != std::string::npos; }));
+        std::this_thread::sleep_for(std::chrono::milliseconds(500));
+        const auto t0 = std::chrono::steady_clock::now();
+        kill(pid, SIGINT);
+        const int status = reap(pid);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        expect_interrupted(status, SIGINT, err);
+        INFO("ended " << seconds << " s after the signal");
+        CHECK(seconds < 1.0);
+    }
+}
+
 TEST_CASE("InterruptCleanup tracks a path only while it lives", "[interrupt]") {
     const int before = hls4pc::tracked_interrupt_paths();
     {

@@ -30,9 +30,6 @@ struct Writer {
     const char* output;   // the output's name
     bool directory;       // a directory output: an earlier one is made by the same command
     std::string prepare;  // run first, without the fault (inputs in {aux})
-    // The message gives strerror's words. Not yet for HDF5 files: HDF5's error stack, read
-    // after its objects' destructors ran, says only "H5Fcreate failed" / "H5Dclose failed".
-    bool says_why = true;
     bool slow = false;  // a long run (the FIFO search): under the first fault only
 };
 
@@ -58,7 +55,7 @@ const std::vector<Writer>& writers() {
         {"run --sweep-csv", "run --functional --limit 4 --sweep-precision 8/8 --sweep-csv {out}", "s.csv", false, ""},
         {"run --sweep-svg", "run --functional --limit 4 --sweep-precision 8/8 --sweep-svg {out}", "s.svg", false, ""},
         {"run --vcd", "run --synthetic --frames 1 --no-fifo-search --vcd {out}", "t.vcd", false, ""},
-        {"run --write-depths", "run --synthetic --frames 3 --write-depths {out}", "d.yaml", false, "", true, true},
+        {"run --write-depths", "run --synthetic --frames 3 --write-depths {out}", "d.yaml", false, "", true},
         {"run --dump-dir", "run --synthetic --frames 1 --functional --dump-dir {out}", "dumps", true, ""},
         {"estimate --report", "estimate --report {out}", "e.json", false, ""},
         {"estimate --html", "estimate --html {out}", "e.html", false, ""},
@@ -72,7 +69,7 @@ const std::vector<Writer>& writers() {
         {"export-hls --project", "export-hls --project {out}", "project", true, ""},
         {"make-dataset --out (HDF5)",
          "make-dataset --out {out} --classes 3 --per-class 10 --test-per-class 3 --points 16 --seed 1", "data", true,
-         "", false},
+         ""},
         {"calibrate --write-hw", "calibrate --csynth {aux}/reports --write-hw {out}", "cal.yaml", false,
          "estimate --write-csynth {aux}/reports"},
     };
@@ -113,8 +110,8 @@ TEST_CASE("every writer under ENOSPC and EDQUOT: exit 2 naming the output, the d
             INFO(r.err);
             CHECK(r.exit_code == 2);
             CHECK_THAT(r.err, Contains(w.output));
-            if (w.says_why)
-                CHECK_THAT(r.err, Contains(std::string(err) == "ENOSPC" ? "No space left on device" : "Disk quota exceeded"));
+            // strerror's words, HDF5's writes too (io/hdf5_errors.cpp keeps them from the failing call).
+            CHECK_THAT(r.err, Contains(std::string(err) == "ENOSPC" ? "No space left on device" : "Disk quota exceeded"));
             const auto after = testsupport::tree_snapshot(faulty);
             INFO("the faulty directory changed:\n" << testsupport::tree_difference(before, after));
             CHECK(after == before);

@@ -45,3 +45,4 @@ TEST_CASE("fuzz replay: hex dump inputs", "[bad_inputs][fuzz]") { CHECK(replay("
 TEST_CASE("fuzz replay: format string inputs", "[bad_inputs][fuzz]") { CHECK(replay("format", hls4pc::fuzz::format_target) > 0); }
 TEST_CASE("fuzz replay: config inputs", "[bad_inputs][fuzz]") { CHECK(replay("config", hls4pc::fuzz::config_target) > 0); }
 TEST_CASE("fuzz replay: HDF5 data set inputs", "[bad_inputs][fuzz]") { CHECK(replay("dataset", hls4pc::fuzz::dataset_target) > 0); }
+TEST_CASE("fuzz replay: tool report inputs", "[bad_inputs][fuzz]") { CHECK(replay("reports", hls4pc::fuzz::reports_target) > 0); }
