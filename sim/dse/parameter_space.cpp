@@ -189,8 +189,21 @@ void validate_path(const std::string& path, const std::vector<std::string>* laye
     if (p.key != "default" && std::find(layers->begin(), layers->end(), p.key) == layers->end()) {
         std::string list;
         for (std::size_t i = 0; i < layers->size() && i < 6; ++i) list += (*layers)[i] + ", ";
+        // "layers.s4.transfer": the hw config's `layers:` map written into the path.
+        std::string hint;
+        for (const auto& l : *layers)
+            if (p.key.size() > l.size() + 1 && p.key.compare(p.key.size() - l.size(), l.size(), l) == 0 &&
+                p.key[p.key.size() - l.size() - 1] == '.') {
+                hint = "; did you mean '" + l + "." + p.field + "'? (a path names the layer, without the hw config's "
+                       "`layers:` map around it)";
+                break;
+            }
+        if (hint.empty()) {
+            const std::string near = nearest_name(p.key, *layers);
+            if (!near.empty()) hint = "; did you mean '" + near + "." + p.field + "'?";
+        }
         throw InputError(where(path) + ": no MVAU layer '" + p.key + "' in the model (layers: " + list +
-                         "...; or `default`, `*`, `<prefix>.*`)");
+                         "...; or `default`, `*`, `<prefix>.*`)" + hint);
     }
 }
 

@@ -6,6 +6,7 @@
 
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/file_stamp.hpp"
 
 namespace hls4pc::fx {
 
@@ -123,9 +124,12 @@ PackedStream read_hex_dump(const std::string& path, int lanes, int lane_bits, bo
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw InputError(path + ": is a directory, expected a hex dump file (one word a line)");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot open the dump file for reading");
-    return parse_hex_dump(in, path, lanes, lane_bits, allow_empty);
+    // A testbench may still be writing it: a dump that changes while read is refused.
+    return read_unchanged(path, "dump file", [&] {
+        std::ifstream in(path, std::ios::binary);
+        if (!in) throw InputError(path + ": cannot open the dump file for reading");
+        return parse_hex_dump(in, path, lanes, lane_bits, allow_empty);
+    });
 }
 
 std::string format_hex_word(const PackedStream& s, std::size_t word_index) {

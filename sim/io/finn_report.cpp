@@ -18,6 +18,7 @@
 
 #include "io/utilization_report.hpp"
 #include "util/error.hpp"
+#include "util/file_stamp.hpp"
 
 namespace hls4pc::io {
 
@@ -60,7 +61,13 @@ std::map<std::string, int> key_lines(const std::string& text) {
 
 }  // namespace
 
+static FinnResourceReport read_finn_post_synth_once(const std::string& path);
+
 FinnResourceReport read_finn_post_synth(const std::string& path) {
+    return read_unchanged(path, "report", [&] { return read_finn_post_synth_once(path); });
+}
+
+static FinnResourceReport read_finn_post_synth_once(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot be read");
     std::stringstream ss;

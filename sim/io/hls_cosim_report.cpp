@@ -14,6 +14,7 @@
 #include "io/hls_report.hpp"
 #include "io/hls_report_detail.hpp"
 #include "util/error.hpp"
+#include "util/file_stamp.hpp"
 
 namespace hls4pc::io {
 
@@ -33,7 +34,13 @@ std::vector<std::string> cells_of(const std::string& line) {
 
 }  // namespace
 
+static CosimReport read_cosim_once(const std::string& path);
+
 CosimReport read_cosim(const std::string& path) {
+    return read_unchanged(path, "report", [&] { return read_cosim_once(path); });
+}
+
+static CosimReport read_cosim_once(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot be read");
     CosimReport r;

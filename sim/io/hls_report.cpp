@@ -42,6 +42,7 @@
 
 #include "io/hls_report_detail.hpp"
 #include "util/error.hpp"
+#include "util/file_stamp.hpp"
 
 namespace hls4pc::io {
 
@@ -298,7 +299,9 @@ private:
 
 }  // namespace
 
-std::vector<HlsModuleReport> read_csynth_modules(const std::string& path) { return Reader(path).read(); }
+std::vector<HlsModuleReport> read_csynth_modules(const std::string& path) {
+    return read_unchanged(path, "report", [&] { return Reader(path).read(); });
+}
 
 std::vector<std::string> find_csynth_reports(const std::string& dir) {
     std::error_code ec;

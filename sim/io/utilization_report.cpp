@@ -22,6 +22,7 @@
 #include "io/hls_report_detail.hpp"
 #include "io/utilization_report.hpp"
 #include "util/error.hpp"
+#include "util/file_stamp.hpp"
 
 namespace hls4pc::io {
 
@@ -66,7 +67,13 @@ std::string header_value(const std::string& line, const std::string& key) {
 
 }  // namespace
 
+static UtilizationReport read_utilization_report_once(const std::string& path);
+
 UtilizationReport read_utilization_report(const std::string& path) {
+    return read_unchanged(path, "report", [&] { return read_utilization_report_once(path); });
+}
+
+static UtilizationReport read_utilization_report_once(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot be read");
     UtilizationReport r;

@@ -125,3 +125,33 @@ TEST_CASE("inputs truncated or rewritten while read: exit 2 naming the file, or 
         fs::copy_file(original, in.file, fs::copy_options::overwrite_existing);
     }
 }
+
+TEST_CASE("crosscheck of a dump an RTL testbench is still writing: exit 2 naming the file, not a mismatch",
+          "[app][faults]") {
+    testsupport::ScratchDir dir("input-change-dumps");
+    const fs::path expected = dir.path / "sim", actual = dir.path / "hw";
+    REQUIRE(testsupport::run_cli("run --synthetic --frames 1 --no-fifo-search --no-float --dump-dir " +
+                                 shell_word(expected.string()))
+                .exit_code == 0);
+    fs::copy(expected, actual, fs::copy_options::recursive);
+    const std::string command =
+        "crosscheck --expected-dir " + shell_word(expected.string()) + " --actual-dir " + shell_word(actual.string());
+    REQUIRE(testsupport::run_cli(command).exit_code == 0);  // identical, undisturbed
+    // The largest stream: the testbench is still writing it when crosscheck reads it.
+    fs::path biggest;
+    for (const auto& e : fs::directory_iterator(actual / "0"))
+        if (biggest.empty() || fs::file_size(e.path()) > fs::file_size(biggest)) biggest = e.path();
+    const auto size = (long long)fs::file_size(biggest);
+    const fs::path original = dir.path / "original.hex";
+    fs::copy_file(biggest, original);
+    for (const Change& c : {Change{0, "truncate:0"}, Change{4096, "truncate:" + std::to_string(size / 2)},
+                            Change{size / 2, "truncate:" + std::to_string(size / 4)}}) {
+        fs::copy_file(original, biggest, fs::copy_options::overwrite_existing);
+        INFO("after " << c.after_bytes << " bytes read, " << c.to);
+        const auto r = testsupport::run_cli_env(change_env(biggest, c), command);
+        INFO("exit " << r.exit_code << "\nstderr: " << r.err);
+        CHECK(r.exit_code == 2);
+        CHECK_THAT(r.err, Contains(biggest.string()));
+        CHECK_THAT(r.err, Contains("changed while it was being read"));
+    }
+}

@@ -160,7 +160,10 @@ TEST_CASE("dse: wildcards expand to every layer or a prefix's layers", "[dse]") 
     CHECK_THAT(error_of([&] { dse::apply(hw, "*.simd", "x", layers); }), Contains("parameter '*.simd'"));
 
     CHECK_THAT(error_of([&] { dse::validate_path("s1.tranfser.pe", &layers); }),
-               Contains("no MVAU layer 's1.tranfser'"));
+               Contains("no MVAU layer 's1.tranfser'") && Contains("did you mean 's1.transfer.pe'?"));
+    // The hw config's nesting typed into the path: the path it meant.
+    CHECK_THAT(error_of([&] { dse::validate_path("layers.s2.transfer.simd", &layers); }),
+               Contains("no MVAU layer 'layers.s2.transfer'") && Contains("did you mean 's2.transfer.simd'?"));
     CHECK(error_of([&] { dse::validate_path("default.pe", &layers); }).empty());
     CHECK(error_of([&] { dse::validate_path("s1.tranfser.pe"); }).empty());  // no layers: shape only
 }
