@@ -26,6 +26,7 @@
 
 #include "app/command.hpp"
 #include "graph/hw_spec.hpp"
+#include "report/text_layout.hpp"
 #include "resources/calibrate.hpp"
 #include "resources/resources.hpp"
 #include "session/pipeline_setup.hpp"
@@ -202,11 +203,6 @@ double rms(const std::vector<double>& v) {
     return v.empty() ? 0 : std::sqrt(s / (double)v.size());
 }
 
-std::string pct(double x) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.1f%%", 100 * x);
-    return b;
-}
 
 // A measured figure, "-" where the report does not state it.
 std::string figure(const resources::Resources& r, const std::array<bool, resources::Resources::kCount>& known,
@@ -310,7 +306,7 @@ int run_calibrate(const CalibrateOptions& o) {
             if (k.kind != kind) continue;
             std::size_t q = 0;
             while (q < Resources::kCount && Resources::kNames[q] != k.resource) ++q;
-            if (k.n) cells[q] = pct(k.before) + " -> " + pct(k.after) + (k.n < count ? " [" + std::to_string(k.n) + "]" : "");
+            if (k.n) cells[q] = report::percent_text(k.before) + " -> " + report::percent_text(k.after) + (k.n < count ? " [" + std::to_string(k.n) + "]" : "");
             if (k.zero_but_modelled)
                 misses.push_back(kind + " " + k.resource + ": " + std::to_string(k.zero_but_modelled) + " of " +
                                  std::to_string(k.zero) + " module(s) measured 0, modelled > 0");
@@ -363,8 +359,8 @@ int run_calibrate(const CalibrateOptions& o) {
                       t.file.c_str(), t.name.c_str(), figure(t.measured, t.known, 0).c_str(),
                       figure(t.measured, t.known, 1).c_str(), figure(t.measured, t.known, 2).c_str(),
                       figure(t.measured, t.known, 4).c_str(), attributed.lut,
-                      t.measured.lut > 0 ? pct(attributed.lut / t.measured.lut).c_str() : "-", attributed.ff,
-                      t.measured.ff > 0 ? pct(attributed.ff / t.measured.ff).c_str() : "-");
+                      t.measured.lut > 0 ? report::percent_text(attributed.lut / t.measured.lut).c_str() : "-", attributed.ff,
+                      t.measured.ff > 0 ? report::percent_text(attributed.ff / t.measured.ff).c_str() : "-");
         out << line;
     }
 

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "io/hdf5_errors.hpp"
+#include "util/ascii.hpp"
 #include "util/file_stamp.hpp"
 #include "util/error.hpp"
 #include "util/splitmix.hpp"
@@ -26,12 +27,6 @@ namespace {
 // ---------------------------------------------------------------------------------------
 // Small helpers
 
-std::string trim(const std::string& s) {
-    const auto b = s.find_first_not_of(" \t\r\n");
-    if (b == std::string::npos) return "";
-    const auto e = s.find_last_not_of(" \t\r\n");
-    return s.substr(b, e - b + 1);
-}
 
 bool has_glob_chars(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
 
@@ -60,7 +55,7 @@ std::vector<std::string> read_list_file(const fs::path& list) {
     int n = 0;
     while (std::getline(in, line)) {
         ++n;
-        const std::string entry = trim(line);
+        const std::string entry = ascii_trim(line);
         if (entry.empty() || entry[0] == '#') continue;
         const fs::path p(entry);
         // As written (relative to the list file's folder), then its base name in that folder
@@ -398,7 +393,7 @@ std::vector<std::string> read_class_names(const fs::path& file) {
     if (!in) throw InputError(file.string() + ": cannot open the class names file");
     std::vector<std::string> names;
     std::string line;
-    while (std::getline(in, line)) names.push_back(trim(line));
+    while (std::getline(in, line)) names.push_back(ascii_trim(line));
     while (!names.empty() && names.back().empty()) names.pop_back();
     for (std::size_t i = 0; i < names.size(); ++i)
         if (names[i].empty()) names[i] = "class" + std::to_string(i);

@@ -42,6 +42,7 @@
 
 #include "io/hls_report_detail.hpp"
 #include "util/error.hpp"
+#include "util/ascii.hpp"
 #include "util/file_stamp.hpp"
 
 namespace hls4pc::io {
@@ -51,11 +52,7 @@ using tinyxml2::XMLElement;
 
 namespace detail {
 
-std::string trim(const std::string& s) {
-    const auto a = s.find_first_not_of(" \t\r\n");
-    if (a == std::string::npos) return "";
-    return s.substr(a, s.find_last_not_of(" \t\r\n") - a + 1);
-}
+std::string trim(const std::string& s) { return ascii_trim(s); }
 
 std::optional<std::uint64_t> parse_cycles(const std::string& raw, const std::string& where) {
     const std::string t = trim(raw);

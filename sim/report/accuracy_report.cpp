@@ -12,13 +12,6 @@ namespace hls4pc::report {
 
 using nlohmann::json;
 
-namespace {
-std::string pct(double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.2f%%", 100 * v);
-    return b;
-}
-}  // namespace
 
 json accuracy_json(const accuracy::Evaluation& e) {
     const auto& m = e.fixed_metrics;
@@ -75,7 +68,7 @@ void print_per_class(std::ostream& o, const accuracy::ClassificationMetrics& m) 
             char b[96];
             std::snprintf(b, sizeof b, "%-*.*s %5s %7s   ", (int)name_w, (int)name_w, name.c_str(),
                           (std::to_string(a.correct) + "/" + std::to_string(a.total)).c_str(),
-                          pct((double)a.correct / (double)a.total).c_str());
+                          percent_text((double)a.correct / (double)a.total, 2).c_str());
             line += b;
         }
         while (!line.empty() && line.back() == ' ') line.pop_back();
@@ -89,16 +82,16 @@ void print_accuracy(std::ostream& o, const accuracy::Evaluation& e) {
       << (e.has_float ? " and the float reference on the same groups" : "") << ", " << std::fixed
       << std::setprecision(1) << e.seconds << " s)\n";
     if (m.samples) {
-        o << "  fixed point  OA " << pct(m.oa()) << "  mA " << pct(m.ma()) << "  (" << m.correct << "/" << m.samples
+        o << "  fixed point  OA " << percent_text(m.oa(), 2) << "  mA " << percent_text(m.ma(), 2) << "  (" << m.correct << "/" << m.samples
           << ")\n";
         if (e.has_float)
-            o << "  float        OA " << pct(e.float_metrics.oa()) << "  mA " << pct(e.float_metrics.ma()) << "  ("
+            o << "  float        OA " << percent_text(e.float_metrics.oa(), 2) << "  mA " << percent_text(e.float_metrics.ma(), 2) << "  ("
               << e.float_metrics.correct << "/" << e.float_metrics.samples << ")\n";
     } else {
         o << "  (no labels: predictions only)\n";
     }
     if (e.has_float) {
-        o << "  top-1 agreement fixed/float " << pct(e.agreement) << ", largest logit difference " << std::setprecision(4)
+        o << "  top-1 agreement fixed/float " << percent_text(e.agreement, 2) << ", largest logit difference " << std::setprecision(4)
           << e.max_logit_diff << "\n";
     }
     if (e.input_overflows) o << "  input coordinates saturated by the point format: " << e.input_overflows << "\n";
@@ -160,8 +153,8 @@ void print_sweep(std::ostream& o, const std::vector<SweepRow>& rows) {
       << std::setw(10) << "OA" << std::setw(10) << "mA" << std::setw(12) << "agreement" << "\n";
     for (const auto& r : rows)
         o << "  " << std::left << std::setw(8) << r.precision << std::right << std::fixed << std::setprecision(1)
-          << std::setw(12) << r.model_kib << std::setw(10) << pct(r.oa) << std::setw(10) << pct(r.ma) << std::setw(12)
-          << (r.agreement ? pct(*r.agreement) : std::string("n/a")) << "\n";
+          << std::setw(12) << r.model_kib << std::setw(10) << percent_text(r.oa, 2) << std::setw(10) << percent_text(r.ma, 2) << std::setw(12)
+          << (r.agreement ? percent_text(*r.agreement, 2) : std::string("n/a")) << "\n";
     o << std::defaultfloat << "\n";
 }
 

@@ -33,11 +33,6 @@ json fractions_json(const resources::Resources& r) {
 
 namespace {
 std::string k(double v) { return resources::count_text(v); }
-std::string pct(double f) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.1f%%", 100 * f);
-    return b;
-}
 }  // namespace
 
 json resources_json(const ResourceReport& r) {
@@ -105,7 +100,7 @@ void print_resources(std::ostream& o, const ResourceReport& r, bool per_stage) {
     const auto cap = e.device.capacity();
     // The mark sits right of the estimate's use, before the band and the paper's column, so
     // that it reads as the estimate's.
-    auto mark = [&](double f) { return f > 1 ? " OVER" : f > e.safe_fraction ? " >" + pct(e.safe_fraction) : ""; };
+    auto mark = [&](double f) { return f > 1 ? " OVER" : f > e.safe_fraction ? " >" + percent_text(e.safe_fraction) : ""; };
     o << wrap("model " + e.model_file + " (estimates; the band is the model's measured-vs-model spread, "
               "docs/resources.md)", "resources on " + e.device.name + " (" + e.device.part + "), ", "  ");
     o << "  " << std::left << std::setw(8) << "" << std::right << std::setw(10) << "estimate" << std::setw(19)
@@ -131,8 +126,8 @@ void print_resources(std::ostream& o, const ResourceReport& r, bool per_stage) {
         std::ostringstream line;  // trailing blanks (an empty paper cell) trimmed below
         line << "  " << std::left << std::setw(8) << row.name << std::right << std::setw(10) << count(e.total[row.field])
              << std::setw(19) << (count(e.total_low[row.field]) + " - " + count(e.total_high[row.field])) << std::setw(10)
-             << count(cap[row.field]) << std::setw(9) << pct(f) << std::left << std::setw(7) << mark(f) << std::right
-             << std::setw(16) << (pct(e.utilisation_low[row.field]) + "-" + pct(e.utilisation_high[row.field]));
+             << count(cap[row.field]) << std::setw(9) << percent_text(f) << std::left << std::setw(7) << mark(f) << std::right
+             << std::setw(16) << (percent_text(e.utilisation_low[row.field]) + "-" + percent_text(e.utilisation_high[row.field]));
         if (!r.published.empty()) {
             auto it = row.paper ? r.published.find(row.paper) : r.published.end();
             line << std::setw(10) << (it != r.published.end() ? k((double)whole(it->second)) : "");
@@ -141,7 +136,7 @@ void print_resources(std::ostream& o, const ResourceReport& r, bool per_stage) {
         text.erase(text.find_last_not_of(' ') + 1);
         o << text << "\n";
     }
-    o << wrap("fits the device: " + std::string(e.fits) + ", within " + pct(e.safe_fraction) + ": " +
+    o << wrap("fits the device: " + std::string(e.fits) + ", within " + percent_text(e.safe_fraction) + ": " +
                   std::string(e.fits_safe) +
                   " (band included: yes = its high end fits, no = even its low end does not, maybe = it straddles)",
               "  ", "    ");
@@ -154,7 +149,7 @@ void print_resources(std::ostream& o, const ResourceReport& r, bool per_stage) {
     o << wrap("at most " + rate_text(rl.samples_per_second) + " samples/s on this device for this model (bound: " +
                   rl.binding + (rl.binding_resource.empty() ? "" : ", " + rl.binding_resource) +
                   "); this folding reaches " +
-                  pct(rl.samples_per_second > 0 ? r.samples_per_second / rl.samples_per_second : 0),
+                  percent_text(rl.samples_per_second > 0 ? r.samples_per_second / rl.samples_per_second : 0),
               "  roofline: ", "    ");
     if (!rl.detail.empty()) o << wrap(rl.detail, "  ", "    ");
     if (per_stage) {

@@ -22,6 +22,12 @@ std::string wrap(const std::string& text, const std::string& first, const std::s
     return out + line + "\n";
 }
 
+std::string percent_text(double fraction, int decimals) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.*f%%", decimals, 100 * fraction);
+    return b;
+}
+
 std::string rate_text(double v) {
     if (!std::isfinite(v)) return v > 0 ? "inf" : "-";
     const double a = std::fabs(v);

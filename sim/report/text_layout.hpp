@@ -21,6 +21,9 @@ std::string wrap(const std::string& text, const std::string& first, const std::s
 // 35.21, 2.984, 0.04521; 12346 above 10,000.
 std::string rate_text(double v);
 
+// A fraction as a percentage with `decimals` decimals: 0.8512 -> "85.1%".
+std::string percent_text(double fraction, int decimals = 1);
+
 // A figure that counts whole things (cycles, LUTs): a JSON integer when it is one, so
 // scripts and `jq` see 556547, not 556547.0; a fractional value (a mean) stays a double.
 nlohmann::json count_json(double v);

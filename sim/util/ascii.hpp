@@ -1,5 +1,5 @@
 // ASCII case folding for names in configs and reports (device parts, kinds, modes), which
-// are compared without regard to case; no locale is involved.
+// are compared without regard to case, and blank trimming of their lines; no locale is involved.
 #pragma once
 
 #include <string>
@@ -12,6 +12,13 @@ inline std::string ascii_lower(std::string_view text) {
     for (char& c : s)
         if (c >= 'A' && c <= 'Z') c = (char)(c - 'A' + 'a');
     return s;
+}
+
+// `text` without leading and trailing blanks (spaces, tabs, CR, LF).
+inline std::string ascii_trim(std::string_view text) {
+    const auto b = text.find_first_not_of(" \t\r\n");
+    if (b == std::string_view::npos) return "";
+    return std::string(text.substr(b, text.find_last_not_of(" \t\r\n") - b + 1));
 }
 
 }  // namespace hls4pc
