@@ -203,7 +203,6 @@ double rms(const std::vector<double>& v) {
     return v.empty() ? 0 : std::sqrt(s / (double)v.size());
 }
 
-
 // A measured figure, "-" where the report does not state it.
 std::string figure(const resources::Resources& r, const std::array<bool, resources::Resources::kCount>& known,
                    std::size_t q) {

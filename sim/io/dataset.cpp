@@ -27,7 +27,6 @@ namespace {
 // ---------------------------------------------------------------------------------------
 // Small helpers
 
-
 bool has_glob_chars(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
 
 std::string dims_text(const std::vector<hsize_t>& d) {

@@ -13,6 +13,7 @@
 
 #include "io/hls_report.hpp"
 #include "io/hls_report_detail.hpp"
+#include "util/ascii.hpp"
 #include "util/error.hpp"
 #include "util/file_stamp.hpp"
 
@@ -26,7 +27,7 @@ std::vector<std::string> cells_of(const std::string& line) {
     while (a != std::string::npos) {
         const std::size_t b = line.find('|', a + 1);
         if (b == std::string::npos) break;
-        cells.push_back(detail::trim(line.substr(a + 1, b - a - 1)));
+        cells.push_back(ascii_trim(line.substr(a + 1, b - a - 1)));
         a = b;
     }
     return cells;
@@ -58,8 +59,8 @@ static CosimReport read_cosim_once(const std::string& path) {
             r.tool = line.find("Latency(Clock Cycles)") != std::string::npos ? "Vitis HLS" : "Vivado HLS";
         if (!header) {
             const auto colon = line.find(':');
-            if (colon != std::string::npos && detail::trim(line.substr(0, colon)) == "Version") {
-                std::string v = detail::trim(line.substr(colon + 1));
+            if (colon != std::string::npos && ascii_trim(line.substr(0, colon)) == "Version") {
+                std::string v = ascii_trim(line.substr(colon + 1));
                 if (!v.empty() && v.back() == '.') v.pop_back();
                 r.version = v.substr(0, v.find(' '));
             }

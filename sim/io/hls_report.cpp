@@ -52,10 +52,8 @@ using tinyxml2::XMLElement;
 
 namespace detail {
 
-std::string trim(const std::string& s) { return ascii_trim(s); }
-
 std::optional<std::uint64_t> parse_cycles(const std::string& raw, const std::string& where) {
-    const std::string t = trim(raw);
+    const std::string t = ascii_trim(raw);
     if (t == "undef" || t == "NA") return std::nullopt;
     const auto v = parse_quantity(t, where);
     if (std::floor(*v) != *v) throw_bad_value(where, t, "a whole number of cycles");
@@ -63,7 +61,7 @@ std::optional<std::uint64_t> parse_cycles(const std::string& raw, const std::str
 }
 
 std::optional<double> parse_quantity(const std::string& raw, const std::string& where) {
-    const std::string t = trim(raw);
+    const std::string t = ascii_trim(raw);
     if (t == "undef" || t == "NA") return std::nullopt;
     char* end = nullptr;
     errno = 0;
@@ -98,8 +96,6 @@ std::string loop_element_of_name(const std::string& name) {
 
 namespace {
 
-using detail::trim;
-
 const XMLElement* find(const XMLElement* e, const std::string& path) {
     std::size_t start = 0;
     while (e) {
@@ -111,7 +107,7 @@ const XMLElement* find(const XMLElement* e, const std::string& path) {
     return e;
 }
 
-std::string text_of(const XMLElement* e) { return e && e->GetText() ? trim(e->GetText()) : ""; }
+std::string text_of(const XMLElement* e) { return e && e->GetText() ? ascii_trim(e->GetText()) : ""; }
 
 const std::set<std::string>& loop_fields() {
     // The elements of a loop that are not loops (every version above); a loop nested in it is

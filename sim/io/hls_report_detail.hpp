@@ -19,8 +19,6 @@ std::optional<std::uint64_t> parse_cycles(const std::string& text, const std::st
 // A non-negative quantity that may have a fraction (a clock period, a resource count).
 std::optional<double> parse_quantity(const std::string& text, const std::string& where);
 
-std::string trim(const std::string& s);
-
 // The tools name an unlabelled loop "Loop 1" / "Loop 1.1" but, as an element name cannot
 // hold a space, spell its element <Loop1> / <Loop1.1>; labels are their own element name.
 std::string loop_name_of_element(const std::string& element);

@@ -21,6 +21,7 @@
 
 #include "io/hls_report_detail.hpp"
 #include "io/utilization_report.hpp"
+#include "util/ascii.hpp"
 #include "util/error.hpp"
 #include "util/file_stamp.hpp"
 
@@ -47,13 +48,13 @@ std::vector<std::string> raw_cells(const std::string& line, bool* closed) {
 
 // "1234" or "1234(0.56%)" -> 1234; InputError naming the place otherwise.
 double count_of(const std::string& cell, const std::string& where) {
-    std::string v = detail::trim(cell);
+    std::string v = ascii_trim(cell);
     const std::size_t paren = v.find('(');
     if (paren != std::string::npos && paren > 0 && v.back() == ')' && v.find('%', paren) != std::string::npos)
-        v = detail::trim(v.substr(0, paren));
+        v = ascii_trim(v.substr(0, paren));
     bool digits = !v.empty();
     for (char c : v) digits = digits && std::isdigit((unsigned char)c);
-    if (!digits || v.size() > 15) throw_bad_value(where, detail::trim(cell), "a non-negative whole count of primitives");
+    if (!digits || v.size() > 15) throw_bad_value(where, ascii_trim(cell), "a non-negative whole count of primitives");
     return std::stod(v);
 }
 
@@ -61,8 +62,8 @@ std::string header_value(const std::string& line, const std::string& key) {
     // "| Tool Version : Vivado v.2019.2 (lin64) Build 2708876 ..."
     const std::size_t bar = line.find('|'), colon = line.find(':');
     if (bar != 0 || colon == std::string::npos) return "";
-    if (detail::trim(line.substr(1, colon - 1)) != key) return "";
-    return detail::trim(line.substr(colon + 1));
+    if (ascii_trim(line.substr(1, colon - 1)) != key) return "";
+    return ascii_trim(line.substr(colon + 1));
 }
 
 }  // namespace
@@ -99,10 +100,10 @@ static UtilizationReport read_utilization_report_once(const std::string& path) {
             if (auto v = header_value(line, "Design State"); !v.empty()) r.design_state = v;
             bool closed = false;
             const auto cells = raw_cells(line, &closed);
-            if (!closed || cells.size() < 3 || detail::trim(cells[0]) != "Instance") continue;
+            if (!closed || cells.size() < 3 || ascii_trim(cells[0]) != "Instance") continue;
             header_line = n;
             for (std::size_t i = 0; i < cells.size(); ++i) {
-                r.columns.push_back(detail::trim(cells[i]));
+                r.columns.push_back(ascii_trim(cells[i]));
                 col[r.columns.back()] = (int)i;
             }
             for (const char* need : {"Total LUTs", "FFs", "RAMB36", "RAMB18"})
@@ -136,7 +137,7 @@ static UtilizationReport read_utilization_report_once(const std::string& path) {
         row.line = n;
         const std::string& inst = cells[(std::size_t)col["Instance"]];
         const std::size_t lead = inst.find_first_not_of(' ');
-        row.instance = detail::trim(inst);
+        row.instance = ascii_trim(inst);
         if (row.instance.empty()) throw InputError(at + ": the Instance cell is empty (expected an instance name)");
         if (r.rows.empty()) base_indent = lead;
         if (lead < base_indent || (lead - base_indent) % 2 != 0)
@@ -154,7 +155,7 @@ static UtilizationReport read_utilization_report_once(const std::string& path) {
         stack.resize((std::size_t)row.depth);
         row.parent = stack.empty() ? -1 : stack.back();
         row.path = row.parent < 0 ? row.instance : r.rows[(std::size_t)row.parent].path + "/" + row.instance;
-        if (col.count("Module")) row.module = detail::trim(cells[(std::size_t)col["Module"]]);
+        if (col.count("Module")) row.module = ascii_trim(cells[(std::size_t)col["Module"]]);
         auto num = [&](const char* name) {
             return count_of(cells[(std::size_t)col[name]], at + ": instance '" + row.instance + "', column '" + name + "'");
         };
