@@ -19,3 +19,6 @@ stages:
   - {name: s3, groups: 128, neighbours: 24, expansion: 2, pre_blocks: 2, pos_blocks: 2}
   - {name: s4, groups: 64, neighbours: 24, expansion: 1, pre_blocks: 1, pos_blocks: 1}
 classifier: [512, 256]
+# The float accuracy the HLS4PC paper cites for this baseline (spec section 9), printed beside
+# a run's accuracy and never an input.
+published: {oa_float: 0.936, data: "PointMLP-Elite as the HLS4PC paper cites it, full ModelNet40 (9,843 train / 2,468 test objects)"}

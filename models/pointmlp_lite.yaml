@@ -18,3 +18,6 @@ stages:
   - {name: s3, groups: 64, neighbours: 16, expansion: 2, pre_blocks: 2, pos_blocks: 2}
   - {name: s4, groups: 32, neighbours: 16, expansion: 1, pre_blocks: 1, pos_blocks: 1}
 classifier: [512, 256]
+# The paper's accuracy for this model (spec section 9), printed beside a run's accuracy and
+# never an input: trained and tested by the authors on the full ModelNet40.
+published: {oa_float: 0.9169, oa_fixed: 0.9153, data: "the HLS4PC paper, full ModelNet40 (9,843 train / 2,468 test objects)"}

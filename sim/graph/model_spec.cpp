@@ -95,6 +95,13 @@ ModelSpec load_model_spec(const std::string& path) {
     if (m.stages.empty()) stages.fail("", "[]", "at least one stage");
     m.classifier.clear();
     for (long long h : root.integers("classifier", 1, 65536)) m.classifier.push_back((int)h);
+    if (auto pub = root.optional_child("published")) {
+        m.published.oa_float = pub->number("oa_float", -1, 0, 1);
+        m.published.oa_fixed = pub->number("oa_fixed", -1, 0, 1);
+        m.published.data = pub->text("data");
+        if (!m.published.known()) pub->fail("oa_float", "(none)", "oa_float or oa_fixed (a fraction, 0..1)");
+        pub->reject_unknown_keys();
+    }
     root.reject_unknown_keys();
     return m;
 }

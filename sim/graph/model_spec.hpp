@@ -17,6 +17,15 @@ struct ModelStageSpec {
     int pos_blocks = 1;   // residual blocks on the G pooled pixels
 };
 
+// What the model's authors published for it (the model file's `published`), printed beside a
+// run's accuracy: compared against, never an input. Negative: not published.
+struct PublishedAccuracy {
+    double oa_float = -1;  // overall accuracy of the float network, 0..1
+    double oa_fixed = -1;  // of the quantized one
+    std::string data;      // what it was measured on (and trained on)
+    bool known() const { return oa_float >= 0 || oa_fixed >= 0; }
+};
+
 struct ModelSpec {
     std::string file;
     std::string name = "pointmlp-lite";
@@ -33,6 +42,7 @@ struct ModelSpec {
     int embedding = 32;               // 3 -> embedding channels
     std::vector<ModelStageSpec> stages;
     std::vector<int> classifier{512, 256};  // hidden FC widths, then `classes`
+    PublishedAccuracy published;
 
     // Multiply-accumulates a frame, counted as the paper counts them (one op a MAC).
     double macs_per_frame() const;

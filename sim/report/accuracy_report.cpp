@@ -13,7 +13,14 @@ namespace hls4pc::report {
 using nlohmann::json;
 
 
-json accuracy_json(const accuracy::Evaluation& e) {
+namespace {
+
+// null when not published
+json fraction_or_null(double v) { return v >= 0 ? json(v) : json(nullptr); }
+
+}  // namespace
+
+json accuracy_json(const accuracy::Evaluation& e, const AccuracyContext& context) {
     const auto& m = e.fixed_metrics;
     json j;
     j["samples"] = e.fixed.size();
@@ -34,6 +41,13 @@ json accuracy_json(const accuracy::Evaluation& e) {
         j["agreement_fixed_float"] = nullptr;
         j["max_logit_diff"] = nullptr;
     }
+    if (context.published.known())
+        j["published"] = {{"oa_float", fraction_or_null(context.published.oa_float)},
+                          {"oa_fixed", fraction_or_null(context.published.oa_fixed)},
+                          {"data", context.published.data}};
+    else
+        j["published"] = nullptr;
+    j["weights_training"] = context.weights_training;
     j["seconds"] = e.seconds;
     return j;
 }
@@ -76,7 +90,7 @@ void print_per_class(std::ostream& o, const accuracy::ClassificationMetrics& m) 
     }
 }
 
-void print_accuracy(std::ostream& o, const accuracy::Evaluation& e) {
+void print_accuracy(std::ostream& o, const accuracy::Evaluation& e, const AccuracyContext& context) {
     const auto& m = e.fixed_metrics;
     o << "accuracy (" << e.fixed.size() << " clouds, fixed point"
       << (e.has_float ? " and the float reference on the same groups" : "") << ", " << std::fixed
@@ -93,6 +107,18 @@ void print_accuracy(std::ostream& o, const accuracy::Evaluation& e) {
     if (e.has_float) {
         o << "  top-1 agreement fixed/float " << percent_text(e.agreement, 2) << ", largest logit difference " << std::setprecision(4)
           << e.max_logit_diff << "\n";
+    }
+    const auto& pub = context.published;
+    if (m.samples && pub.known()) {
+        std::string figures;
+        if (pub.oa_fixed >= 0) figures += "OA " + percent_text(pub.oa_fixed, 2) + " quantized";
+        if (pub.oa_float >= 0)
+            figures += (figures.empty() ? "OA " : ", ") + percent_text(pub.oa_float, 2) + " float";
+        o << wrap(figures + ": " + pub.data + "; other test objects and other training than this run's, so compare "
+                  "the fixed/float gap, not the OA",
+                  "  published    ", "               ");
+        if (!context.weights_training.empty())
+            o << wrap(context.weights_training, "  trained by   ", "               ");
     }
     if (e.input_overflows) o << "  input coordinates saturated by the point format: " << e.input_overflows << "\n";
     if (m.samples) print_per_class(o, m);

@@ -10,13 +10,21 @@
 #include <vector>
 
 #include "accuracy/evaluation.hpp"
+#include "graph/model_spec.hpp"
 
 namespace hls4pc::report {
 
 // "accuracy" block (schema in docs/run-report.md) and the "layers" array.
-nlohmann::json accuracy_json(const accuracy::Evaluation& e);
+// What the accuracy is set beside: the model authors' published figures and how the weights
+// were made (the weights file's `source`).
+struct AccuracyContext {
+    graph::PublishedAccuracy published;
+    std::string weights_training;
+};
+
+nlohmann::json accuracy_json(const accuracy::Evaluation& e, const AccuracyContext& context = {});
 nlohmann::json layer_errors_json(const accuracy::Evaluation& e);
-void print_accuracy(std::ostream& out, const accuracy::Evaluation& e);
+void print_accuracy(std::ostream& out, const accuracy::Evaluation& e, const AccuracyContext& context = {});
 // Each class that has clouds: correct/total and its accuracy, in as many columns as fit.
 void print_per_class(std::ostream& out, const accuracy::ClassificationMetrics& m);
 

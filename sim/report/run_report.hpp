@@ -34,6 +34,10 @@ struct RunSummary {
     std::vector<std::string> class_names;  // of the labels, when the data names them
     // Why a run without SystemC has no timing of its own ("" : --functional's reason).
     std::string no_systemc_reason;
+    // Printed beside the accuracy: what the model's authors published, and how these
+    // weights were made (the weights file's `source`; "" when unknown).
+    graph::PublishedAccuracy published;
+    std::string weights_training;
 };
 
 nlohmann::json run_report_json(const RunSummary& s);

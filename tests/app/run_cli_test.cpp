@@ -214,6 +214,11 @@ TEST_CASE("run on the bundled defaults: the procedural data set and its trained 
     CHECK_THAT(j["weights"].get<std::string>(), Contains("data/procedural40/pointmlp_lite_w8a8.h5"));
     CHECK(j["accuracy"]["samples"] == 12);
     CHECK(j["accuracy"].contains("agreement_fixed_float"));
+    // The model file's published figures beside the run's, and the weights' own provenance.
+    CHECK_THAT(r.out, Contains("published    OA 91.53% quantized, 91.69% float: the HLS4PC paper"));
+    CHECK(j["accuracy"]["published"]["oa_fixed"].get<double>() == 0.9153);
+    CHECK(j["accuracy"]["published"]["oa_float"].get<double>() == 0.9169);
+    CHECK_THAT(j["accuracy"]["weights_training"].get<std::string>(), Contains("models/train_pointmlp_lite.py"));
     CHECK(j["layers"].size() == 28);
     CHECK(j["resources"]["device"]["name"] == "zc706");
     // The SystemC frames' bits were checked against the functional path inside the run; the
