@@ -133,6 +133,35 @@ def load_h5(files, points):
     return x, y
 
 
+def epoch_order(y, rng, size, balanced, power=0.0):
+    """The training clouds' indices for one epoch: a permutation of all of them (size 0: one each),
+    or `size` draws; balanced: each draw picks a class with probability proportional to
+    n_c ** power (n_c its clouds; power 0: every class present alike, 1: as a plain epoch), then one
+    of its clouds uniformly -- with 626 airplanes and 1 door, a plain epoch is 61% airplanes."""
+    n = len(y)
+    if not balanced:
+        if size <= 0 or size == n:
+            return rng.permutation(n)
+        return rng.choice(n, size=size, replace=size > n)
+    by_class = [np.flatnonzero(y == c) for c in np.unique(y)]
+    size = size if size > 0 else n
+    p = np.array([len(b) for b in by_class], dtype=np.float64) ** power
+    cls = rng.choice(len(by_class), size=size, p=p / p.sum())
+    return np.array([by_class[c][rng.integers(0, len(by_class[c]))] for c in cls], dtype=np.int64)
+
+
+def point_subset(x, rng, points):
+    """x [B, N, 3] -> [B, points, 3]: for each cloud `points` of its N points, drawn without
+    replacement in random order (N == points: x unchanged). The hardware reads the first
+    `points` of a cloud; drawing them afresh each time a cloud is seen shows the network other
+    samplings of the same surface (the clouds' points are independent surface samples)."""
+    B, N, _ = x.shape
+    if N == points:
+        return x
+    idx = np.argsort(rng.random((B, N)), axis=1)[:, :points]
+    return np.take_along_axis(x, idx[:, :, None], axis=1)
+
+
 def augment(x, rng, rotate):
     """x [B, P, 3]: random scale (0.8..1.05 per axis), optional rotation about y, jitter."""
     B = x.shape[0]
@@ -301,6 +330,7 @@ class Mvau(torch.nn.Module):
         self.out_I = None    # frozen activation integer bits (None: from amax)
         self.w_I = self.b_I = None  # fixed weight / bias integer bits (None: from the maxima; --from)
         self.track = True    # update amax in this forward (the training loop thins it out)
+        self.percentile = 100.0  # the statistic amax tracks: the batch maximum, or this percentile of it
 
     def folded(self):
         if self.bn is None:
@@ -369,6 +399,10 @@ class Mvau(torch.nn.Module):
         if self.training and self.track and self.out_I is None:
             with torch.no_grad():
                 m = y.max() if self.relu else y.abs().max()
+                if self.percentile < 100.0:
+                    # every 7th value (odd stride, as batch_folded): torch.quantile takes at most 2^24
+                    v = (y if self.relu else y.abs()).reshape(-1)[::7]
+                    m = torch.quantile(v[:1 << 24], self.percentile / 100.0)
                 if bool(self.amax_seen):
                     self.amax.mul_(0.9).add_(0.1 * m.clamp_min(0))
                 else:
@@ -598,12 +632,12 @@ def train_net(args, model, modes, xtr, ytr, xte, yte, rng):
     float_epochs = args.epochs - qat_epochs
     qat_lr = args.qat_lr if args.qat_lr is not None else args.lr / 10
     print("train: %d train / %d test clouds, %d points, %d classes; %d float + %d QAT epochs, batch %d, lr %g / %g, "
-          "%d threads" % (len(xtr), len(xte), P, classes, float_epochs, qat_epochs, args.batch, args.lr, qat_lr,
-                          args.threads), flush=True)
+          "%d threads; %s epochs of %d clouds, points drawn from the first %d of each"
+          % (len(xtr), len(xte), P, classes, float_epochs, qat_epochs, args.batch, args.lr, qat_lr, args.threads,
+             ("class-balanced (power %g)" % args.balance_power) if args.balanced else "plain", args.epoch_size or len(xtr), xtr.shape[1]), flush=True)
 
     net = PointMLPLite(model, modes)
     opt = torch.optim.AdamW(net.parameters(), lr=args.lr, weight_decay=1e-4)
-    steps_per_epoch = int(math.ceil(len(xtr) / args.batch))
     t0 = time.time()
     history = []
     for epoch in range(1, args.epochs + 1):
@@ -618,11 +652,18 @@ def train_net(args, model, modes, xtr, ytr, xte, yte, rng):
             net.train()
             for m in net.ordered():
                 m.track = True
+                m.percentile = args.act_percentile
+            # Calibration clouds drawn as an epoch draws them (class-balanced with --balanced), not
+            # the first ones: a training split sorted by class (the real one starts with 626
+            # airplanes) calibrated on its first 512 clouds froze airplane-sized ranges, and the
+            # other classes saturated by thousands of values a cloud.
+            cal = epoch_order(ytr, np.random.default_rng(args.seed + 1), min(len(xtr), 32 * args.batch),
+                              args.balanced, args.balance_power)
             with torch.no_grad():
-                for i in range(0, min(len(xtr), 32 * args.batch), args.batch):
+                for i in range(0, len(cal), args.batch):
                     # the folded float network's activation ranges (dropout is off: eval module)
                     net.dropout.eval()
-                    net(torch.from_numpy(xtr[i:i + args.batch]), quant=False)
+                    net(torch.from_numpy(xtr[cal[i:i + args.batch]]), quant=False)
             net.freeze_act()
             print("  QAT: BN folded; activation int bits: %s"
                   % " ".join("%s=%d" % (m.name, m.out_I) for m in net.ordered()), flush=True)
@@ -631,7 +672,8 @@ def train_net(args, model, modes, xtr, ytr, xte, yte, rng):
         e0, n = (float_epochs, qat_epochs) if qat else (0, max(1, float_epochs))
         base = qat_lr if qat else args.lr
         net.train()
-        perm = rng.permutation(len(xtr))
+        perm = epoch_order(ytr, rng, args.epoch_size, args.balanced, args.balance_power)
+        steps_per_epoch = int(math.ceil(len(perm) / args.batch))
         tl, tc, seen, te = 0.0, 0, 0, time.time()
         for it in range(steps_per_epoch):
             frac = ((epoch - 1 - e0) + it / steps_per_epoch) / n
@@ -642,7 +684,8 @@ def train_net(args, model, modes, xtr, ytr, xte, yte, rng):
             bi = perm[it * args.batch:(it + 1) * args.batch]
             if len(bi) < 2:
                 continue  # BN needs two samples
-            xb = torch.from_numpy(augment(xtr[bi], rng, args.rotate).astype(np.float32))
+            xb = augment(point_subset(xtr[bi], rng, P), rng, args.rotate)
+            xb = torch.from_numpy(xb.astype(np.float32))
             yb = torch.from_numpy(ytr[bi])
             logits = net(xb, quant=qat)
             loss = F.cross_entropy(logits, yb, label_smoothing=0.1)
@@ -746,6 +789,18 @@ def main(argv=None):
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--rotate", choices=("none", "up"), default="none", help="augmentation: random rotation about y")
+    ap.add_argument("--subset-from", type=int, default=0, help="augmentation: each time a training cloud is "
+                    "used, its model points (512) are drawn at random from its first N points (0: the first 512, "
+                    "as the hardware reads them)")
+    ap.add_argument("--balanced", action="store_true", help="class-balanced epochs: each cloud drawn by picking "
+                    "a class uniformly, then one of its clouds (with replacement)")
+    ap.add_argument("--balance-power", type=float, default=0.0, help="with --balanced: a class is drawn with "
+                    "probability proportional to (its clouds) ** P (0: uniformly over the classes, 1: as a plain "
+                    "epoch; 0.5: between, e.g. airplanes 24%% of the real subset's draws instead of 2.5%% or 61%%)")
+    ap.add_argument("--epoch-size", type=int, default=0, help="clouds an epoch (0: the training set's size)")
+    ap.add_argument("--act-percentile", type=float, default=100.0, help="activation formats frozen before QAT "
+                    "from this percentile of each layer's outputs (per calibration batch, averaged) instead of "
+                    "their maximum (100): e.g. 99.99 trades a few saturated values for a finer step")
     ap.add_argument("--max-train", type=int, default=0, help="use at most this many training clouds (0: all)")
     ap.add_argument("--max-per-class", type=int, default=0, help="keep at most this many training clouds of "
                     "a class (the first ones; 0: all) -- e.g. the real subset's 626 airplanes")
@@ -790,7 +845,17 @@ def main(argv=None):
                % (args.from_file, " --library-modes" if args.library_modes else "", modes[0], modes[1], len(xte),
                   qoa, qma))
     else:
-        xtr, ytr = load_h5(list_h5(args.data, "train"), P)
+        if args.subset_from and args.subset_from < P:
+            raise SystemExit("train: --subset-from %d: expected 0 or at least the model's %d points"
+                             % (args.subset_from, P))
+        if not 90.0 <= args.act_percentile <= 100.0:
+            raise SystemExit("train: --act-percentile %g: expected 90..100" % args.act_percentile)
+        if not 0.0 <= args.balance_power <= 1.0:
+            raise SystemExit("train: --balance-power %g: expected 0..1" % args.balance_power)
+        if args.epoch_size < 0:
+            raise SystemExit("train: --epoch-size %d: expected 0 (the training set's size) or more"
+                             % args.epoch_size)
+        xtr, ytr = load_h5(list_h5(args.data, "train"), args.subset_from or P)
         if args.max_per_class:
             keep = np.concatenate([np.flatnonzero(ytr == c)[:args.max_per_class] for c in range(int(ytr.max()) + 1)])
             keep.sort()
@@ -803,10 +868,15 @@ def main(argv=None):
         net, qat_epochs = train_net(args, model, modes, xtr, ytr, xte, yte, rng)
         layers = export_layers(net)
         _, qoa, qma = evaluate(net, xte, yte, 32, quant=True)
-        src = ("models/train_pointmlp_lite.py --data %s --epochs %d --qat-epochs %d --batch %d --lr %g --seed %d%s: "
+        src = ("models/train_pointmlp_lite.py --data %s --epochs %d --qat-epochs %d --batch %d --lr %g --seed %d%s%s%s%s: "
                "%d train clouds; test %d clouds fake-quant OA %.4f mA %.4f"
                % (args.data, args.epochs, qat_epochs, args.batch, args.lr, args.seed,
-                  " --library-modes" if args.library_modes else "", len(xtr), len(xte), qoa, qma))
+                  (" --library-modes" if args.library_modes else "")
+                  + (" --rotate up" if args.rotate == "up" else "")
+                  + (" --act-percentile %g" % args.act_percentile if args.act_percentile < 100 else ""),
+                  " --subset-from %d" % args.subset_from if args.subset_from else "",
+                  (" --balanced --balance-power %g" % args.balance_power) if args.balanced else "",
+                  " --epoch-size %d" % args.epoch_size if args.epoch_size else "", len(xtr), len(xte), qoa, qma))
     hw.write_weights(args.out, model.get("name", "pointmlp-lite"), layers, source=src,
                      point_format=hw.fmt(POINT_W, POINT_I))
     print("train: wrote %s (%.1f MB) after %.1f min; final fake-quant test OA %.4f mA %.4f"

@@ -387,6 +387,44 @@ def test_trainer_export_matches_integer_model(tmp):
     assert W["layers"]["fc1"]["input_format"] == W["layers"]["s2.pos0.net2"]["output_format"]
 
 
+def test_trainer_epoch_order_and_point_subset():
+    """--balanced draws every class about equally however skewed the set; a plain epoch uses
+    each cloud once; --subset-from draws distinct points of each cloud, afresh each time."""
+    try:
+        import torch  # noqa: F401
+    except ImportError:
+        return "skipped (no torch)"
+    import train_pointmlp_lite as T
+
+    rng = np.random.default_rng(3)
+    y = np.array([0] * 600 + [1] * 30 + [2] * 1 + [5] * 9)  # skewed; classes 3 and 4 absent
+    order = T.epoch_order(y, rng, 0, False)
+    assert sorted(order.tolist()) == list(range(len(y)))
+    order = T.epoch_order(y, rng, 8000, True)
+    assert len(order) == 8000
+    counts = np.bincount(y[order], minlength=6)
+    assert counts[3] == counts[4] == 0
+    for c in (0, 1, 2, 5):
+        assert abs(counts[c] - 2000) < 200, counts  # 4 classes present: a quarter each
+    assert len(set(order[y[order] == 2].tolist())) == 1  # the one cloud of class 2, drawn again and again
+    counts = np.bincount(y[T.epoch_order(y, rng, 8000, True, 1.0)], minlength=6)  # power 1: as the set
+    assert abs(counts[0] - 8000 * 600 / 640) < 200 and counts[2] < 50, counts
+    counts = np.bincount(y[T.epoch_order(y, rng, 8000, True, 0.5)], minlength=6)  # between: sqrt(n_c)
+    share = np.sqrt([600, 30, 1, 9]) / np.sqrt([600, 30, 1, 9]).sum()
+    assert np.all(np.abs(counts[[0, 1, 2, 5]] / 8000 - share) < 0.03), counts
+    order = T.epoch_order(y, rng, 100, False)
+    assert len(order) == 100 and len(set(order.tolist())) == 100
+
+    x = np.arange(2 * 40 * 3, dtype=np.float32).reshape(2, 40, 3)  # every point distinct
+    a, b = T.point_subset(x, rng, 16), T.point_subset(x, rng, 16)
+    assert a.shape == (2, 16, 3)
+    for c in range(2):
+        rows = {tuple(p) for p in a[c].tolist()}
+        assert len(rows) == 16 and rows <= {tuple(p) for p in x[c].tolist()}
+    assert not np.array_equal(a, b)
+    assert T.point_subset(x, rng, 40) is x  # as many points as the model reads: unchanged
+
+
 def _exported_matches_int_model(T, torch, net, model, x, path):
     """Exports `net` to `path` and asserts the integer model read back from the file gives
     the fake-quant forward's logits on every cloud of `x`; returns the file's contents and
