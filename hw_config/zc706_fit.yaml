@@ -5,15 +5,15 @@
 #     --out hw_config/zc706_fit.yaml
 # and put this header back; tests/dse/zc706_fit_test.cpp fails when the file and that
 # command's output differ, or when the file no longer fits.
-# Figures (2026-12-17; estimates, docs/resources.md for the band):
+# Figures (2026-12-18, the bundled weights retrained; estimates, docs/resources.md for the band):
 #   estimate --hw hw_config/zc706_fit.yaml: 95.4 samples/s (ideal schedule, unbounded FIFOs);
-#     169,778 LUT (77.7%), 124,904 FF, 800 BRAM18 (400 BRAM36), 18,978 LUTRAM, 509 DSP
+#     169,688 LUT (77.6%), 124,806 FF, 800 BRAM18 (400 BRAM36), 18,866 LUTRAM, 509 DSP
 #   run --hw hw_config/zc706_fit.yaml (the bundled weights: 28 requant stages more):
-#     174,853 LUT (80.0%), 130,400 FF, 800 BRAM18, 21,170 LUTRAM, 509 DSP;
+#     174,864 LUT (80.0%), 130,430 FF, 800 BRAM18, 21,138 LUTRAM, 509 DSP;
 #     SystemC at the 64-word FIFOs: 55.3 samples/s (1,808,696 cycles a frame)
 # Folded by `hls4pc-sim fold --target-sps 95.0` for zc706 at 80% utilisation (docs/fold.md).
 # Target met: 95.4 samples/s, 1048584 cycles a frame (bottleneck s1.transfer).
-# Estimated: 174,853 LUT, 130,400 FF, 800 BRAM18, 21,170 LUTRAM, 509 DSP (resource model finn-baseline-7series).
+# Estimated: 174,864 LUT, 130,430 FF, 800 BRAM18, 21,138 LUTRAM, 509 DSP (resource model finn-baseline-7series).
 base: "zc706_fit_base.yaml"
 name: zc706-fit-fold
 device: xc7z045
@@ -29,7 +29,7 @@ layers:
   s1.pos0.net2:    {pe: 1, simd: 1, relu_simd: 0, res_type: lut, ram_style: auto}  # 1048584 cycles, relu/pool 16386
   s2.transfer:     {pe: 2, simd: 16, relu_simd: 0, res_type: dsp, ram_style: auto}  # 1048584 cycles, relu/pool 131074
   s2.pre0.net1:    {pe: 4, simd: 8, relu_simd: 0, res_type: dsp, ram_style: auto}  # 1048584 cycles, relu/pool 65538
-  s2.pre0.net2:    {pe: 2, simd: 16, relu_simd: 8, res_type: dsp, ram_style: auto}  # 1048584 cycles, relu/pool 524291
+  s2.pre0.net2:    {pe: 4, simd: 8, relu_simd: 8, res_type: dsp, ram_style: auto}  # 1048584 cycles, relu/pool 524291
   s2.pos0.net1:    {pe: 1, simd: 2, relu_simd: 0, res_type: lut, ram_style: auto}  # 1048584 cycles, relu/pool 16386
   s2.pos0.net2:    {pe: 1, simd: 2, relu_simd: 0, res_type: lut, ram_style: auto}  # 1048584 cycles, relu/pool 16386
   s3.transfer:     {pe: 4, simd: 16, relu_simd: 0, res_type: dsp, ram_style: auto}  # 1048584 cycles, relu/pool 65538
