@@ -398,11 +398,12 @@ class Mvau(torch.nn.Module):
         y = torch.addmm(b, x2, w.t())
         if self.training and self.track and self.out_I is None:
             with torch.no_grad():
-                m = y.max() if self.relu else y.abs().max()
+                a = y if self.relu else y.abs()
                 if self.percentile < 100.0:
                     # every 7th value (odd stride, as batch_folded): torch.quantile takes at most 2^24
-                    v = (y if self.relu else y.abs()).reshape(-1)[::7]
-                    m = torch.quantile(v[:1 << 24], self.percentile / 100.0)
+                    m = torch.quantile(a.reshape(-1)[::7][:1 << 24], self.percentile / 100.0)
+                else:
+                    m = a.max()
                 if bool(self.amax_seen):
                     self.amax.mul_(0.9).add_(0.1 * m.clamp_min(0))
                 else:
@@ -793,7 +794,7 @@ def main(argv=None):
                     "used, its model points (512) are drawn at random from its first N points (0: the first 512, "
                     "as the hardware reads them)")
     ap.add_argument("--balanced", action="store_true", help="class-balanced epochs: each cloud drawn by picking "
-                    "a class uniformly, then one of its clouds (with replacement)")
+                    "a class (uniformly, or as --balance-power says), then one of its clouds (with replacement)")
     ap.add_argument("--balance-power", type=float, default=0.0, help="with --balanced: a class is drawn with "
                     "probability proportional to (its clouds) ** P (0: uniformly over the classes, 1: as a plain "
                     "epoch; 0.5: between, e.g. airplanes 24%% of the real subset's draws instead of 2.5%% or 61%%)")
@@ -868,15 +869,17 @@ def main(argv=None):
         net, qat_epochs = train_net(args, model, modes, xtr, ytr, xte, yte, rng)
         layers = export_layers(net)
         _, qoa, qma = evaluate(net, xte, yte, 32, quant=True)
-        src = ("models/train_pointmlp_lite.py --data %s --epochs %d --qat-epochs %d --batch %d --lr %g --seed %d%s%s%s%s: "
+        options = "".join(o for o, given in (
+            (" --library-modes", args.library_modes),
+            (" --rotate up", args.rotate == "up"),
+            (" --act-percentile %g" % args.act_percentile, args.act_percentile < 100),
+            (" --subset-from %d" % args.subset_from, args.subset_from),
+            (" --balanced --balance-power %g" % args.balance_power, args.balanced),
+            (" --epoch-size %d" % args.epoch_size, args.epoch_size)) if given)
+        src = ("models/train_pointmlp_lite.py --data %s --epochs %d --qat-epochs %d --batch %d --lr %g --seed %d%s: "
                "%d train clouds; test %d clouds fake-quant OA %.4f mA %.4f"
-               % (args.data, args.epochs, qat_epochs, args.batch, args.lr, args.seed,
-                  (" --library-modes" if args.library_modes else "")
-                  + (" --rotate up" if args.rotate == "up" else "")
-                  + (" --act-percentile %g" % args.act_percentile if args.act_percentile < 100 else ""),
-                  " --subset-from %d" % args.subset_from if args.subset_from else "",
-                  (" --balanced --balance-power %g" % args.balance_power) if args.balanced else "",
-                  " --epoch-size %d" % args.epoch_size if args.epoch_size else "", len(xtr), len(xte), qoa, qma))
+               % (args.data, args.epochs, qat_epochs, args.batch, args.lr, args.seed, options, len(xtr), len(xte),
+                  qoa, qma))
     hw.write_weights(args.out, model.get("name", "pointmlp-lite"), layers, source=src,
                      point_format=hw.fmt(POINT_W, POINT_I))
     print("train: wrote %s (%.1f MB) after %.1f min; final fake-quant test OA %.4f mA %.4f"
