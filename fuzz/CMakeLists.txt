@@ -23,6 +23,7 @@ add_library(hls4pc-fuzzlib STATIC
   ${CMAKE_SOURCE_DIR}/sim/io/hls_report_writer.cpp
   ${CMAKE_SOURCE_DIR}/sim/io/utilization_report.cpp
   ${CMAKE_SOURCE_DIR}/sim/io/finn_report.cpp
+  ${CMAKE_SOURCE_DIR}/sim/io/vcd_reader.cpp
   ${CMAKE_SOURCE_DIR}/sim/util/file_stamp.cpp
   ${CMAKE_SOURCE_DIR}/sim/graph/model_spec.cpp
   ${CMAKE_SOURCE_DIR}/sim/graph/hw_spec.cpp
@@ -34,7 +35,7 @@ target_compile_options(hls4pc-fuzzlib PUBLIC ${HLS4PC_FUZZ_FLAGS})
 target_link_libraries(hls4pc-fuzzlib PUBLIC hdf5::hdf5_cpp hdf5::hdf5 yaml-cpp nlohmann_json::nlohmann_json
                       PkgConfig::TINYXML2)
 
-foreach(target hex_dump format config dataset reports)
+foreach(target hex_dump format config dataset reports vcd)
   add_executable(fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE hls4pc-fuzzlib)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)

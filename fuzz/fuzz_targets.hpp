@@ -28,6 +28,7 @@
 #include "io/hdf5_errors.hpp"
 #include "io/hls_report.hpp"
 #include "io/utilization_report.hpp"
+#include "io/vcd_reader.hpp"
 #include "io/yaml_config.hpp"
 #include "util/error.hpp"
 
@@ -364,6 +365,48 @@ inline int reports_target(const std::uint8_t* data, std::size_t size) {
             case 2: (void)io::read_utilization_report(path); break;
             default: (void)io::read_finn_post_synth(path); break;
         }
+    });
+    return 0;
+}
+
+// A VCD (crosscheck --rtl-vcd's input): only InputError; every value a watched signal is
+// given has its declared width, and the body is read once to its end.
+class VcdWidthCheck final : public io::VcdVisitor {
+public:
+    explicit VcdWidthCheck(std::vector<int> widths) : widths_(std::move(widths)) {}
+    void time(std::uint64_t t) override {
+        if (t < last_) finding("vcd: time went backwards without an InputError");
+        last_ = t;
+    }
+    void change(int handle, const io::VcdValue& v) override {
+        if (handle < 0 || (std::size_t)handle >= widths_.size()) finding("vcd: a change for a handle never watched");
+        if (v.width != widths_[(std::size_t)handle]) finding("vcd: a value of another width than its var's");
+        const std::size_t limbs = ((std::size_t)v.width + 63) / 64;
+        if (v.bits.size() < limbs || v.unknown.size() < limbs) finding("vcd: a value with fewer limbs than its width");
+    }
+
+private:
+    std::vector<int> widths_;
+    std::uint64_t last_ = 0;
+};
+
+inline int vcd_target(const std::uint8_t* data, std::size_t size) {
+    const std::string path = fuzz_scratch_file("trace.vcd");
+    {
+        std::ofstream out(path, std::ios::binary | std::ios::trunc);
+        out.write((const char*)data, (std::streamsize)size);
+    }
+    expect_only_input_errors("vcd", [&] {
+        io::VcdReader reader(path);
+        std::vector<int> widths;
+        for (std::size_t i = 0; i < reader.vars().size() && widths.size() < 64; ++i) {
+            if (reader.vars()[i].type == "real") continue;
+            const int h = reader.watch(i);
+            if (h != (int)widths.size()) finding("vcd: watch handles out of order");
+            widths.push_back(reader.vars()[i].width);
+        }
+        VcdWidthCheck check(std::move(widths));
+        reader.read(check);
     });
     return 0;
 }

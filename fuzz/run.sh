@@ -7,7 +7,7 @@
 #                                                     only on a real, reproducible finding; or
 #   fuzz/run.sh [SECONDS_EACH=60] [TARGET ...]        random seeds for a bounded time: the longer
 #                                                     search, run by hand
-# (targets: hex_dump format config dataset reports).
+# (targets: hex_dump format config dataset reports vcd).
 # Environment: FUZZ_BUILD_DIR (build-fuzz), FUZZ_JOBS (targets run side by side, 2),
 # FUZZ_WORK_DIR (new corpus entries and crash artifacts; default $FUZZ_BUILD_DIR/work).
 # Every target first replays its committed seeds (fuzz/corpus/<t>) and regression inputs
@@ -27,7 +27,7 @@ elif [ $# -gt 0 ]; then
 fi
 [[ "$seconds" =~ ^[0-9]+$ ]] || { echo "fuzz/run.sh: SECONDS_EACH '$seconds': expected a whole number of seconds or --ci" >&2; exit 2; }
 targets=("$@")
-((${#targets[@]})) || targets=(hex_dump format config dataset reports)
+((${#targets[@]})) || targets=(hex_dump format config dataset reports vcd)
 build=${FUZZ_BUILD_DIR:-build-fuzz}
 jobs=${FUZZ_JOBS:-2}
 work=${FUZZ_WORK_DIR:-$build/work}

@@ -36,3 +36,30 @@ if(HLS4PC_SANITIZE)
 endif()
 catch_discover_tests(hls4pc-tests
   PROPERTIES ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1" TIMEOUT 600)
+# The RTL test design of crosscheck --rtl-vcd (tests/rtl): its Verilator harness in two
+# variants, built when Debian's verilator is installed; the tests that run it skip without.
+find_program(HLS4PC_VERILATOR verilator)
+if(HLS4PC_VERILATOR)
+  set(rtl_sources ${CMAKE_CURRENT_SOURCE_DIR}/rtl/relu_dwc_top.v ${CMAKE_CURRENT_SOURCE_DIR}/rtl/relu_simd.v
+                  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/axis_dwc.v ${CMAKE_CURRENT_SOURCE_DIR}/rtl/relu_dwc_harness.cc
+                  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/build.sh)
+  set(rtl_harnesses)
+  foreach(variant plain bubble)
+    set(bubble 0)
+    if(variant STREQUAL "bubble")
+      set(bubble 1)
+    endif()
+    set(exe ${CMAKE_CURRENT_BINARY_DIR}/rtl/${variant}/relu_dwc_harness)
+    # Verilator's own make compiles with g++ whatever the project's compiler (the sanitizer
+    # build's clang would need its runtime in the harness).
+    add_custom_command(OUTPUT ${exe}
+      COMMAND ${CMAKE_COMMAND} -E env CXX=g++ CXXFLAGS= LDFLAGS= sh ${CMAKE_CURRENT_SOURCE_DIR}/rtl/build.sh
+              ${CMAKE_CURRENT_BINARY_DIR}/rtl/${variant} ${bubble}
+      DEPENDS ${rtl_sources}
+      COMMENT "verilator: tests/rtl relu_dwc_top (BUBBLE=${bubble})")
+    list(APPEND rtl_harnesses ${exe})
+  endforeach()
+  add_custom_target(rtl-harness DEPENDS ${rtl_harnesses})
+  add_dependencies(hls4pc-tests rtl-harness)
+  target_compile_definitions(hls4pc-tests PRIVATE HLS4PC_RTL_HARNESS_DIR="${CMAKE_CURRENT_BINARY_DIR}/rtl")
+endif()

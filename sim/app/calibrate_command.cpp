@@ -49,6 +49,7 @@ struct CalibrateOptions {
     // Schedules (--write-hw)
     std::string write_hw, hw;
     std::vector<std::string> cosim, maps;
+    std::string rtl_vcd, rtl_map, expected_dir, clock;  // --write-hw from an RTL trace
 };
 
 namespace fs = std::filesystem;
@@ -72,6 +73,27 @@ struct RemoveUnlessReleased {
     }
 };
 
+// What the schedules were read from, as the header and the summary say it.
+std::string sources_text(const CalibrateOptions& o, const session::ScheduleCalibration& c) {
+    std::vector<std::string> parts;
+    if (!o.csynth.empty()) parts.push_back(std::to_string(c.csynth_files.size()) + " csynth report(s) under " + o.csynth);
+    if (!o.cosim.empty()) parts.push_back(std::to_string(o.cosim.size()) + " cosim report(s)");
+    if (!o.rtl_vcd.empty()) parts.push_back("the RTL trace " + o.rtl_vcd + " (map " + o.rtl_map + ")");
+    std::string s;
+    for (std::size_t i = 0; i < parts.size(); ++i) s += (i ? " and " : "") + parts[i];
+    return s;
+}
+
+std::string command_inputs(const CalibrateOptions& o) {
+    std::string s;
+    if (!o.csynth.empty()) s += "--csynth " + o.csynth;
+    for (const auto& c : o.cosim) s += " --cosim " + c;
+    if (!o.rtl_vcd.empty())
+        s += (s.empty() ? "" : " ") + std::string("--rtl-vcd ") + o.rtl_vcd + " --rtl-map " + o.rtl_map +
+             " --expected-dir " + o.expected_dir + (o.clock.empty() ? "" : " --clock " + o.clock);
+    return s;
+}
+
 int run_calibrate_schedules(const CalibrateOptions& o) {
     if (!o.out.empty() || !o.model_file.empty())
         throw InputError("--write-hw: writes schedules only; fit the resource model (--out, --resource-model) in a "
@@ -88,6 +110,10 @@ int run_calibrate_schedules(const CalibrateOptions& o) {
     so.csynth_dir = o.csynth;
     so.cosim = o.cosim;
     so.maps = o.maps;
+    so.rtl_vcd = o.rtl_vcd;
+    so.rtl_map = o.rtl_map;
+    so.rtl_expected_dir = o.expected_dir;
+    so.rtl_clock = o.clock;
     so.relative_to = out_dir.string();
     const session::ScheduleCalibration c = session::calibrate_schedules(g, so);
 
@@ -97,12 +123,13 @@ int run_calibrate_schedules(const CalibrateOptions& o) {
                      (s.schedule.version.empty() ? std::string() : " " + s.schedule.version));
     std::string tool_list;
     for (const auto& t : tools) tool_list += (tool_list.empty() ? "" : ", ") + t;
+    const std::string sources = sources_text(o, c);
     std::vector<std::string> header = {
-        "Stage schedules from HLS synthesis reports: `hls4pc-sim calibrate --csynth " + o.csynth + " --write-hw " +
-            o.write_hw + "` (docs/calibrate.md, \"Schedules from synthesis reports\").",
-        "Written " + utc_now() + " from " + std::to_string(c.csynth_files.size()) + " csynth report(s) under " +
-            o.csynth + (o.cosim.empty() ? std::string() : " and " + std::to_string(o.cosim.size()) + " cosim report(s)") +
-            "; " + std::to_string(c.stages.size()) + " of " + std::to_string(g.stages.size()) + " stages matched.",
+        "Stage schedules from " + std::string(o.csynth.empty() ? "an RTL trace" : "HLS synthesis reports") +
+            ": `hls4pc-sim calibrate " + command_inputs(o) + " --write-hw " + o.write_hw +
+            "` (docs/calibrate.md, \"Schedules from synthesis reports\").",
+        "Written " + utc_now() + " from " + sources + "; " + std::to_string(c.stages.size()) + " of " +
+            std::to_string(g.stages.size()) + " stages matched.",
         "Tools: " + (tool_list.empty() ? std::string("none") : tool_list) + ".",
     };
     for (const auto& s : c.stages)
@@ -154,10 +181,8 @@ int run_calibrate_schedules(const CalibrateOptions& o) {
     check_cleanup.release();
 
     auto& out = std::cout;
-    out << "calibrate: " << c.stages.size() << " of " << g.stages.size() << " stages matched from "
-        << c.csynth_files.size() << " csynth report(s) under " << o.csynth;
-    if (!o.cosim.empty()) out << " and " << o.cosim.size() << " cosim report(s)";
-    out << "; base " << in << "\n\n";
+    out << "calibrate: " << c.stages.size() << " of " << g.stages.size() << " stages matched from " << sources
+        << "; base " << in << "\n\n";
     out << "stage                module                   report                                   tool               "
            "as-written    report\n";
     for (const auto& s : c.stages) {
@@ -169,7 +194,7 @@ int run_calibrate_schedules(const CalibrateOptions& o) {
                       s.schedule.module.substr(0, 24).c_str(), fs::path(file).filename().string().substr(0, 40).c_str(),
                       tool.c_str(), (unsigned long long)before.stages[(std::size_t)i].cycles_per_frame,
                       (unsigned long long)after.stages[(std::size_t)i].cycles_per_frame,
-                      s.cosim_file.empty() ? "" : "  (cosim)");
+                      s.cosim_file.empty() ? "" : s.schedule.tool == "RTL trace" ? "  (RTL trace)" : "  (cosim)");
         out << line;
     }
     char line[256];
@@ -419,22 +444,35 @@ void add_calibrate_command(CLI::App& parent, CommandRun& run) {
                                    "reports are matched to (default hw_config/zc706_pointmlp_lite.yaml)");
     cmd->add_option("--cosim", o->cosim, "with --write-hw: a <top>_cosim.rpt whose measured latency/interval the "
                                          "stage takes (repeatable)");
+    cmd->add_option("--rtl-vcd", o->rtl_vcd,
+                    "with --write-hw: a VCD of an RTL run whose measured cycles a frame the stages it traces take "
+                    "(needs --rtl-map and --expected-dir; docs/crosscheck.md)");
+    cmd->add_option("--rtl-map", o->rtl_map, "with --rtl-vcd: the YAML map of the trace's streams (crosscheck --map)");
+    cmd->add_option("--expected-dir", o->expected_dir,
+                    "with --rtl-vcd: the simulator's dump directory whose streams the map names");
+    cmd->add_option("--clock", o->clock, "with --rtl-vcd: the clock's full name, instead of the map's");
     cmd->add_option("--map", o->maps, "MODULE=STAGE: the stage a report's module, instance (name or path) or FINN "
                                       "node is (repeatable; with --write-hw, --utilization or --finn-json)");
     cmd->callback([o, &run, old_model] {
         if (old_model->count() > 0) spdlog::warn("calibrate: --model-file is deprecated, use --resource-model");
         run = [o] {
             const bool measured = !o->utilization.empty() || !o->finn_json.empty();
-            if (o->csynth.empty() && !measured)
+            if (o->csynth.empty() && !measured && o->rtl_vcd.empty())
                 throw InputError("calibrate: no reports: give --csynth DIR (HLS csynth.xml reports), --utilization "
-                                 "FILE.rpt (Vivado report_utilization -hierarchical) or --finn-json FILE.json (FINN "
-                                 "post_synth_resources.json), or several");
+                                 "FILE.rpt (Vivado report_utilization -hierarchical), --finn-json FILE.json (FINN "
+                                 "post_synth_resources.json) or --rtl-vcd TRACE.vcd with --write-hw, or several");
+            if (o->rtl_vcd.empty() && (!o->rtl_map.empty() || !o->expected_dir.empty() || !o->clock.empty()))
+                throw InputError("--rtl-map, --expected-dir and --clock belong to --rtl-vcd");
+            if (!o->rtl_vcd.empty() && o->write_hw.empty())
+                throw InputError("--rtl-vcd: only with --write-hw OUT.yaml (measured cycles become the stages' "
+                                 "schedules)");
             if (!o->write_hw.empty()) {
                 if (measured)
                     throw InputError(std::string(!o->utilization.empty() ? "--utilization" : "--finn-json") +
                                      ": not with --write-hw (schedules come from csynth.xml and cosim reports; "
                                      "post-synthesis utilisation has no cycles)");
-                if (o->csynth.empty()) throw InputError("--write-hw: needs --csynth DIR (the reports whose schedules it writes)");
+                if (o->csynth.empty() && o->rtl_vcd.empty())
+                    throw InputError("--write-hw: needs --csynth DIR or --rtl-vcd TRACE.vcd (what its schedules come from)");
                 return run_calibrate_schedules(*o);
             }
             if (!o->cosim.empty()) throw InputError("--cosim: only with --write-hw (matching reports to stages for schedules)");

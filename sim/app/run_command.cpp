@@ -17,6 +17,7 @@
 #include "report/resources_report.hpp"
 #include "report/run_report.hpp"
 #include "session/run_session.hpp"
+#include "session/stage_cycles.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/staged_directory.hpp"
@@ -107,7 +108,9 @@ int run_pipeline(RunCliOptions o) {
     if (!o.dump_dir.empty() && !o.run.float_only) {
         dump.emplace(o.dump_dir, check::kDumpManifest, "--dump-dir");
         o.run.stream_sink = [&](const graph::Graph& g, std::uint64_t frames, const std::string& source) {
-            return &dump_writer.emplace(*dump, g, frames, source);
+            check::DumpWriter& w = dump_writer.emplace(*dump, g, frames, source);
+            w.set_stage_cycles(session::stage_cycles(g));
+            return &w;
         };
     }
     const session::RunResult r = session::run_session(o.run);

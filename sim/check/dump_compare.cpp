@@ -36,35 +36,29 @@ std::string inputs_of(const DumpComparison& c, const StreamResult& first) {
 
 }  // namespace
 
-DumpComparison compare_dump_directories(const std::string& expected_dir, const std::string& actual_dir,
-                                        std::size_t keep) {
+DumpComparison compare_dump_streams(DumpManifest expected, const std::string& actual_name,
+                                    const std::vector<std::size_t>& streams, const ActualStreamSource& actual,
+                                    std::size_t keep) {
     DumpComparison c;
-    c.expected = read_dump_manifest(expected_dir);
-    c.actual_dir = actual_dir;
-    std::error_code ec;
-    if (!fs::is_directory(actual_dir, ec)) throw InputError("--actual-dir " + actual_dir + ": not a directory");
-    std::set<std::string> known;
+    c.expected = std::move(expected);
+    c.actual_dir = actual_name;
+    std::vector<std::size_t> which = streams;
+    if (which.empty())
+        for (std::size_t i = 0; i < c.expected.streams.size(); ++i) which.push_back(i);
+    const std::string& dir = c.expected.dir;
     for (std::uint64_t f = 0; f < c.expected.frames; ++f)
-        for (std::size_t i = 0; i < c.expected.streams.size(); ++i) {
-            const DumpStream& s = c.expected.streams[i];
-            const std::string rel = dump_stream_path(f, s);
-            known.insert(rel);
+        for (std::size_t i : which) {
+            const DumpStream& s = c.expected.streams.at(i);
             StreamResult r;
             r.frame = f;
             r.stream = i;
-            const std::string actual = actual_dir + "/" + rel;
-            if (fs::exists(actual, ec)) {
-                const auto e = fx::read_hex_dump(expected_dir + "/" + rel, s.lanes, s.format.width, true);
-                const auto a = fx::read_hex_dump(actual, s.lanes, s.format.width, true);
-                r.comparison = compare_streams(e, a, keep);
+            if (const auto a = actual(f, i)) {
+                const auto e = fx::read_hex_dump(dir + "/" + dump_stream_path(f, s), s.lanes, s.format.width, true);
+                r.comparison = compare_streams(e, *a, keep);
                 r.status = r.comparison.identical() ? StreamStatus::Identical : StreamStatus::Different;
             }
             c.results.push_back(std::move(r));
         }
-    if (c.count(StreamStatus::Missing) == c.results.size())
-        throw InputError("--actual-dir " + actual_dir + ": none of the " + std::to_string(c.results.size()) +
-                         " streams of " + expected_dir + "/" + kDumpManifest + " is there (expected e.g. " +
-                         actual_dir + "/" + dump_stream_path(0, c.expected.streams[0]) + ")");
     // The earliest differing stream in dataflow order, over all frames (the lowest frame on a tie).
     for (std::size_t i = 0; i < c.results.size(); ++i) {
         const auto& r = c.results[i];
@@ -72,6 +66,32 @@ DumpComparison compare_dump_directories(const std::string& expected_dir, const s
         if (!c.first || r.stream < c.results[c.first->result].stream) c.first = FirstDifference{i, ""};
     }
     if (c.first) c.first->inputs = inputs_of(c, c.results[c.first->result]);
+    return c;
+}
+
+DumpComparison compare_dump_directories(const std::string& expected_dir, const std::string& actual_dir,
+                                        std::size_t keep) {
+    DumpManifest m = read_dump_manifest(expected_dir);
+    std::error_code ec;
+    if (!fs::is_directory(actual_dir, ec)) throw InputError("--actual-dir " + actual_dir + ": not a directory");
+    std::set<std::string> known;
+    for (std::uint64_t f = 0; f < m.frames; ++f)
+        for (const auto& s : m.streams) known.insert(dump_stream_path(f, s));
+    const std::string first_path = dump_stream_path(0, m.streams[0]);
+    const std::vector<DumpStream> streams = m.streams;  // m moves into the comparison
+    DumpComparison c = compare_dump_streams(
+        std::move(m), actual_dir, {}, [&](std::uint64_t f, std::size_t i) -> std::optional<fx::PackedStream> {
+            const DumpStream& s = streams[i];
+            const std::string path = actual_dir + "/" + dump_stream_path(f, s);
+            std::error_code e;
+            if (!fs::exists(path, e)) return std::nullopt;
+            return fx::read_hex_dump(path, s.lanes, s.format.width, true);
+        },
+        keep);
+    if (c.count(StreamStatus::Missing) == c.results.size())
+        throw InputError("--actual-dir " + actual_dir + ": none of the " + std::to_string(c.results.size()) +
+                         " streams of " + expected_dir + "/" + kDumpManifest + " is there (expected e.g. " +
+                         actual_dir + "/" + first_path + ")");
     for (auto it = fs::recursive_directory_iterator(actual_dir, ec); !ec && it != fs::recursive_directory_iterator();
          it.increment(ec)) {
         if (!it->is_regular_file() || it->path().extension() != ".hex") continue;

@@ -6,6 +6,7 @@
 // its inputs (upstream) still agree.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,5 +46,13 @@ struct DumpComparison {
 // or an actual directory holding none of the expected streams.
 DumpComparison compare_dump_directories(const std::string& expected_dir, const std::string& actual_dir,
                                         std::size_t keep_mismatches = 10);
+
+// The same against any source of the actual side (an RTL trace's transactions): the given
+// streams (indices into expected.streams; all when empty) of every frame; `actual` returns
+// nothing for a stream it lacks. `actual_name` is what the report calls that side.
+using ActualStreamSource = std::function<std::optional<fx::PackedStream>(std::uint64_t frame, std::size_t stream)>;
+DumpComparison compare_dump_streams(DumpManifest expected, const std::string& actual_name,
+                                    const std::vector<std::size_t>& streams, const ActualStreamSource& actual,
+                                    std::size_t keep_mismatches = 10);
 
 }  // namespace hls4pc::check

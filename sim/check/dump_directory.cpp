@@ -55,12 +55,11 @@ std::optional<LanePlace> lane_place(const DumpStream& s, std::uint64_t word, int
     return LanePlace{word / words_per_pixel, (int)(word % words_per_pixel) * s.lanes + lane};
 }
 
-std::string dump_manifest_text(const graph::Graph& g, std::uint64_t frames, const std::string& source) {
-    const auto streams = dump_streams(g);
-    nlohmann::json m = {{"schema", kDumpSchema},     {"model", g.model_name}, {"hw", g.hw_name},
-                        {"weights", g.weights_source}, {"source", source},     {"frames", frames}};
+std::string dump_manifest_text(const DumpManifest& dm) {
+    nlohmann::json m = {{"schema", kDumpSchema},      {"model", dm.model}, {"hw", dm.hw},
+                        {"weights", dm.weights}, {"source", dm.source}, {"frames", dm.frames}};
     auto& arr = m["streams"] = nlohmann::json::array();
-    for (const auto& s : streams) {
+    for (const auto& s : dm.streams) {
         arr.push_back({{"index", s.index},
                        {"file", s.file},
                        {"stage", s.stage},
@@ -75,8 +74,44 @@ std::string dump_manifest_text(const graph::Graph& g, std::uint64_t frames, cons
                        {"word_bits", s.lanes * s.format.width},
                        {"words", s.words}});
         if (s.channels > 0) arr.back()["channels"] = s.channels;  // absent: layout unknown
+        if (!s.cycles.empty()) {
+            auto& c = arr.back()["cycles"] = nlohmann::json::array();
+            for (const auto& f : s.cycles) c.push_back({f.first, f.last});
+        }
+    }
+    if (!dm.stages.empty()) {
+        auto& st = m["stages"] = nlohmann::json::array();
+        for (const auto& s : dm.stages)
+            st.push_back({{"stage", s.stage},
+                          {"kind", s.kind},
+                          {"schedule", s.schedule},
+                          {"cycles_per_frame", s.cycles_per_frame},
+                          {"cycles_ideal", s.cycles_ideal}});
     }
     return m.dump(2) + "\n";
+}
+
+namespace {
+DumpManifest graph_manifest(const graph::Graph& g, std::uint64_t frames, const std::string& source) {
+    DumpManifest m;
+    m.model = g.model_name;
+    m.hw = g.hw_name;
+    m.weights = g.weights_source;
+    m.source = source;
+    m.frames = frames;
+    m.streams = dump_streams(g);
+    return m;
+}
+}  // namespace
+
+std::string dump_manifest_text(const graph::Graph& g, std::uint64_t frames, const std::string& source) {
+    return dump_manifest_text(graph_manifest(g, frames, source));
+}
+
+const DumpStream* DumpManifest::find(const std::string& stem) const {
+    for (const auto& s : streams)
+        if (s.file == stem + ".hex" || s.file == stem) return &s;
+    return nullptr;
 }
 
 DumpWriter::DumpWriter(StagedDirectory& out, const graph::Graph& g, std::uint64_t frames, std::string source)
@@ -103,6 +138,19 @@ void DumpWriter::stream_done(std::uint64_t frame, std::size_t channel, kernels::
     }
 }
 
+void DumpWriter::stream_cycles(std::uint64_t frame, std::size_t channel, std::uint64_t first,
+                               std::uint64_t last) noexcept {
+    if (failure_) return;
+    try {
+        DumpStream& s = streams_.at((std::size_t)stream_of_channel_.at(channel));
+        if (frame >= frames_) return;
+        if (s.cycles.size() < frames_) s.cycles.resize(frames_);
+        s.cycles[frame] = FrameCycles{first, last};
+    } catch (...) {
+        failure_ = std::current_exception();
+    }
+}
+
 void DumpWriter::finish() {
     if (failure_) std::rethrow_exception(failure_);
     // Each (frame, stream) comes once, so a count short of all of them means some never came.
@@ -110,8 +158,10 @@ void DumpWriter::finish() {
         throw std::logic_error("dump: " + std::to_string(written_) + " streams written, expected " +
                                std::to_string(frames_) + " frames x " + std::to_string(streams_.size()) +
                                " streams (a simulator bug)");
-    write_file_atomically(out_.path(kDumpManifest),
-                          [&](std::ostream& o) { o << dump_manifest_text(g_, frames_, source_); });
+    DumpManifest m = graph_manifest(g_, frames_, source_);
+    for (std::size_t i = 0; i < m.streams.size(); ++i) m.streams[i].cycles = streams_[i].cycles;
+    m.stages = stages_;
+    write_file_atomically(out_.path(kDumpManifest), [&](std::ostream& o) { o << dump_manifest_text(m); });
 }
 
 namespace {
@@ -200,9 +250,40 @@ DumpManifest read_dump_manifest(const std::string& dir) {
                                              " words are not whole pixels of " + std::to_string(s.channels / s.lanes) +
                                              " words (channels / lanes)");
         }
+        if (e.contains("cycles")) {
+            const auto& c = e["cycles"];
+            if (!c.is_array() || c.size() > m.frames)
+                bad(where + ".cycles", "expected an array of at most " + std::to_string(m.frames) +
+                                           " [first, last] pairs (a frame each)");
+            for (std::size_t f = 0; f < c.size(); ++f) {
+                const auto& p = c[f];
+                if (!p.is_array() || p.size() != 2 || !p[0].is_number_unsigned() || !p[1].is_number_unsigned() ||
+                    p[0].get<std::uint64_t>() > p[1].get<std::uint64_t>())
+                    bad(where + ".cycles[" + std::to_string(f) + "]",
+                        "got " + p.dump() + ", expected [first, last] cycles, first <= last");
+                s.cycles.push_back(FrameCycles{p[0].get<std::uint64_t>(), p[1].get<std::uint64_t>()});
+            }
+        }
         for (const auto& o : m.streams)
             if (o.file == s.file) bad(where + ".file", "'" + s.file + "' appears twice");
         m.streams.push_back(std::move(s));
+    }
+    if (j.contains("stages")) {
+        if (!j["stages"].is_array()) bad(path + ".stages", "expected an array of stages");
+        for (std::size_t i = 0; i < j["stages"].size(); ++i) {
+            const auto& e = j["stages"][i];
+            const std::string where = path + ".stages[" + std::to_string(i) + "]";
+            if (!e.is_object()) bad(where, "expected an object");
+            StageCycles c;
+            c.stage = text(e, "stage", where);
+            c.kind = optional_text(e, "kind");
+            c.schedule = optional_text(e, "schedule");
+            c.cycles_per_frame = field<std::uint64_t>(e, "cycles_per_frame", where, 0, std::uint64_t(1) << 50);
+            c.cycles_ideal = e.contains("cycles_ideal")
+                                 ? field<std::uint64_t>(e, "cycles_ideal", where, 0, std::uint64_t(1) << 50)
+                                 : 0;
+            m.stages.push_back(std::move(c));
+        }
     }
     return m;
 }

@@ -25,6 +25,22 @@ namespace hls4pc::check {
 inline constexpr const char* kDumpManifest = "manifest.json";
 inline constexpr const char* kDumpSchema = "hls4pc-sim/dump/1";
 
+// The simulator's cycles of one frame of a stream: its first and last transfer. A SystemC
+// run's are token times — a pixel is written when its last word is — so `first` is the
+// first pixel's last word; an RTL trace's (crosscheck --write-dump) are word times.
+struct FrameCycles {
+    std::uint64_t first = 0, last = 0;
+};
+
+// What a stage's latency model says (the run's schedule source), written beside the streams
+// so a trace compared with the dump is held against the same configuration.
+struct StageCycles {
+    std::string stage, kind;
+    std::string schedule;                // "ideal", "as-written", "report"
+    std::uint64_t cycles_per_frame = 0;  // busy when never stalled, fill included
+    std::uint64_t cycles_ideal = 0;      // the same under the ideal schedule
+};
+
 struct DumpStream {
     int index = 0;          // dataflow order
     std::string file;       // "<index>_<stage>_<port>.hex", relative to a frame directory
@@ -42,6 +58,7 @@ struct DumpStream {
     // as every stream between the graph's stages does; 0 = unknown (a manifest written
     // before the field, or a stream laid out otherwise).
     int channels = 0;
+    std::vector<FrameCycles> cycles;  // a frame each, when the writer knew them (SystemC runs, RTL traces)
 };
 
 // Where a lane of a dumped stream sits in its frame, when the manifest says (channels).
@@ -56,7 +73,12 @@ struct DumpManifest {
     std::string model, hw, weights, source;
     std::uint64_t frames = 0;
     std::vector<DumpStream> streams;  // in dataflow order
+    std::vector<StageCycles> stages;  // the latency models' figures, when the writer gave them
+    const DumpStream* find(const std::string& file_stem) const;  // by file name without ".hex"
 };
+
+// The manifest.json text of `m` (dir is not written).
+std::string dump_manifest_text(const DumpManifest& m);
 
 // The streams of a graph in dataflow order; `channel_of[i]` is the graph channel of stream i.
 std::vector<DumpStream> dump_streams(const graph::Graph& g, std::vector<int>* channel_of = nullptr);
@@ -69,6 +91,9 @@ class DumpWriter final : public graph::StreamSink {
 public:
     DumpWriter(StagedDirectory& out, const graph::Graph& g, std::uint64_t frames, std::string source);
     void stream_done(std::uint64_t frame, std::size_t channel, kernels::Frame&& values) noexcept override;
+    void stream_cycles(std::uint64_t frame, std::size_t channel, std::uint64_t first, std::uint64_t last) noexcept override;
+    // The stages' latency-model figures for the manifest (the session computes them).
+    void set_stage_cycles(std::vector<StageCycles> stages) { stages_ = std::move(stages); }
     // Rethrows the first write's failure, checks that every stream of every frame came,
     // then writes the manifest.
     void finish();
@@ -80,6 +105,7 @@ private:
     std::string source_;
     std::vector<DumpStream> streams_;
     std::vector<int> stream_of_channel_;
+    std::vector<StageCycles> stages_;
     std::uint64_t written_ = 0;
     std::exception_ptr failure_;
 };

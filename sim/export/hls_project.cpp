@@ -5,6 +5,8 @@
 
 #include "check/dump_directory.hpp"
 #include "check/library_compat.hpp"
+#include "check/rtl_trace_map.hpp"
+#include "graph/schedule.hpp"
 #include "export/hls_export.hpp"
 #include "export/hls_project_files.hpp"
 #include "export/hls_stage_emitter.hpp"
@@ -81,6 +83,32 @@ std::string channel_var(const graph::Graph& g, int channel, const std::vector<in
     return "s" + v;
 }
 
+}  // namespace
+
+namespace {
+// crosscheck --rtl-vcd's map for the top's two AXI-stream ports as the vendor's Verilog
+// co-simulation testbench names them: apatb_<top>_top instantiates the top as AESL_inst_<top>;
+// Vivado HLS 2019.2 calls an hls::stream<ap_uint<N>> port <name>_V_TDATA, Vitis HLS <name>_TDATA.
+std::string cosim_trace_map(const graph::Graph& g, const std::vector<check::DumpStream>& streams) {
+    const graph::HlsTool tool = g.stages.empty() ? graph::HlsTool::VivadoHls2019_2 : g.stages.front().latency.tool;
+    const std::string dut = "apatb_hls4pc_top_top.AESL_inst_hls4pc_top.";
+    const std::string v = tool == graph::HlsTool::VivadoHls2019_2 ? "_V" : "";
+    check::RtlTraceMap m;
+    m.clock = dut + "ap_clk";
+    m.reset = dut + "ap_rst_n";
+    m.reset_active_high = false;
+    for (const auto& s : streams) {
+        const bool in = s.kind == "source", out = s.consumer == "output";
+        if (!in && !out) continue;
+        const std::string port = dut + (in ? "points_in" : "label_out") + v;
+        m.streams.push_back({s.file.substr(0, s.file.size() - 4), port + "_TDATA", port + "_TVALID", port + "_TREADY", "", ""});
+    }
+    return check::rtl_trace_map_text(
+        m, std::string("crosscheck --rtl-vcd TRACE.vcd --map cosim_trace_map.yaml --expected-dir <run --dump-dir>:\n") +
+               "the top's streams in a trace of `cosim_design -trace_level port` (" + graph::tool_title(tool) +
+               " port names;\nthe other tool's differ: Vivado HLS adds _V). Check the names with\n"
+               "`grep '\\$var' TRACE.vcd` and edit them if your simulator's differ (docs/crosscheck.md).");
+}
 }  // namespace
 
 void write_hls_project(StagedDirectory& out, const graph::Graph& g, const timing::Estimate& e,
@@ -230,6 +258,7 @@ void write_hls_project(StagedDirectory& out, const graph::Graph& g, const timing
        << "static const char* const kManifest = R\"hls4pc_manifest(" << manifest << ")hls4pc_manifest\";\n";
     write_file_atomically(out.path("tb_streams.h"), [&](std::ostream& f) { f << tb.str(); });
     write_project_scripts(out, g, layout, o);
+    write_file_atomically(out.path("cosim_trace_map.yaml"), [&](std::ostream& f) { f << cosim_trace_map(g, streams); });
     write_file_atomically(out.path("glue.hpp"), [&](std::ostream& f) { f << project_file("glue.hpp"); });
     write_file_atomically(out.path("csim_tap.hpp"), [&](std::ostream& f) { f << project_file("csim_tap.hpp"); });
     write_file_atomically(out.path("csim/hls_stream.h"), [&](std::ostream& f) { f << project_file("hls_stream.h"); });

@@ -174,7 +174,9 @@ void write_project_scripts(StagedDirectory& out, const graph::Graph& g, const Pr
           << "create_clock -period " << period_ns << " -name default  ;# " << g.clock_mhz << " MHz, the hw config's clock\n"
           << "if {[lsearch $steps csim] >= 0} { csim_design -argv \"$dump [pwd]/csim_out\" }\n"
           << "if {[lsearch $steps csynth] >= 0} { csynth_design }\n"
-          << "if {[lsearch $steps cosim] >= 0} { cosim_design -argv \"$dump [pwd]/cosim_out\" }\n"
+          << "# HLS4PC_TRACE=1: trace the ports (cosim_trace_map.yaml names them for crosscheck --rtl-vcd).\n"
+          << "set trace [expr {[info exists ::env(HLS4PC_TRACE)] ? {-trace_level port} : {}}]\n"
+          << "if {[lsearch $steps cosim] >= 0} { cosim_design {*}$trace -argv \"$dump [pwd]/cosim_out\" }\n"
           << "if {[lsearch $steps export] >= 0} { export_design -format ip_catalog }\nexit\n";
     });
 
@@ -199,6 +201,9 @@ void write_project_scripts(StagedDirectory& out, const graph::Graph& g, const Pr
              "run_hls.tcl\n```\n\ncsim, csynth, cosim and export in turn (`HLS4PC_STEPS` picks some). Then `hls4pc-sim "
              "calibrate --csynth\nhls4pc_prj/solution1/syn/report` turns the reports into `schedule: report` entries "
              "(docs/calibrate.md).\n\n"
+          << "## RTL trace\n\n`HLS4PC_TRACE=1` adds `-trace_level port` to cosim. With the trace as a VCD, "
+             "`hls4pc-sim crosscheck\n--rtl-vcd TRACE.vcd --map cosim_trace_map.yaml --expected-dir expected` "
+             "compares the top's streams in bits\nand cycles (docs/crosscheck.md, \"RTL traces\").\n\n"
           << "## Weights\n\n`weights/<layer>.cpp` (C simulation) holds each memory as FINN packs it — one word a PE "
              "and tile of\nSIMD lanes — in 64-bit integers, unpacked at start-up into the library's "
              "`[PE][SIMD][tile]` arrays;\n`weights/<layer>_rom.h` (synthesis, `__SYNTHESIS__`) is the same memory as "

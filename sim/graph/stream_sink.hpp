@@ -17,6 +17,11 @@ public:
     // once; frames of one channel arrive in order, channels in any order. Called from inside
     // a SystemC process too, so it must not throw: a sink keeps its failure for later.
     virtual void stream_done(std::uint64_t frame, std::size_t channel, kernels::Frame&& values) noexcept = 0;
+    // The cycles of the channel's first and last token of the frame (SystemC runs, just
+    // before stream_done; a token is written when its pixel's last word is). The functional
+    // path has no cycles and never calls it.
+    virtual void stream_cycles(std::uint64_t /*frame*/, std::size_t /*channel*/, std::uint64_t /*first*/,
+                               std::uint64_t /*last*/) noexcept {}
 };
 
 }  // namespace hls4pc::graph

@@ -103,7 +103,7 @@ nlohmann::json stream_comparison_json(const check::StreamComparison& c, const fx
     return j;
 }
 
-void print_dump_comparison(std::ostream& out, const check::DumpComparison& c) {
+void print_dump_comparison(std::ostream& out, const check::DumpComparison& c, bool result_line) {
     const auto& m = c.expected;
     out << "expected: " << m.dir << " (" << m.frames << " frames x " << m.streams.size() << " streams; " << m.source
         << " run of " << m.model << " on " << m.hw << ", weights " << m.weights << ")\n";
@@ -145,8 +145,9 @@ void print_dump_comparison(std::ostream& out, const check::DumpComparison& c) {
     out << "summary: " << c.results.size() << " streams, " << c.count(check::StreamStatus::Identical)
         << " identical, " << c.count(check::StreamStatus::Different) << " different, "
         << c.count(check::StreamStatus::Missing) << " missing\n";
-    out << (c.identical() ? "result: IDENTICAL" : "result: DIFFERENT")
-        << (c.count(check::StreamStatus::Missing) ? " (in the streams present)\n" : "\n");
+    if (result_line)
+        out << (c.identical() ? "result: IDENTICAL" : "result: DIFFERENT")
+            << (c.count(check::StreamStatus::Missing) ? " (in the streams present)\n" : "\n");
 }
 
 nlohmann::json dump_comparison_json(const check::DumpComparison& c) {

@@ -19,7 +19,8 @@ void print_stream_comparison(std::ostream& out, const check::StreamComparison& c
                              const fx::Format& lane_format, int lanes);
 nlohmann::json stream_comparison_json(const check::StreamComparison& c, const fx::Format& lane_format,
                                       int lanes);
-void print_dump_comparison(std::ostream& out, const check::DumpComparison& c);
+// `result_line`: end with "result: IDENTICAL/DIFFERENT" (the RTL report has its own).
+void print_dump_comparison(std::ostream& out, const check::DumpComparison& c, bool result_line = true);
 nlohmann::json dump_comparison_json(const check::DumpComparison& c);
 // "0x1f (-0.125)": a lane's bits in hex and its value in the lane format.
 std::string lane_text(std::uint64_t bits, const fx::Format& lane_format);

@@ -21,23 +21,6 @@ std::string escape(const std::string& s) {
     return o;
 }
 
-std::string grouped(double v, int decimals) {
-    if (!std::isfinite(v)) return "n/a";
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, std::fabs(v));
-    std::string digits = buf, frac;
-    if (const auto dot = digits.find('.'); dot != std::string::npos) {
-        frac = digits.substr(dot);
-        digits.resize(dot);
-    }
-    std::string out;
-    for (std::size_t i = 0; i < digits.size(); ++i) {
-        if (i && (digits.size() - i) % 3 == 0) out += ',';
-        out += digits[i];
-    }
-    return (v < 0 && (out != "0" || frac.find_first_not_of(".0") != std::string::npos) ? "-" : "") + out + frac;
-}
-
 std::string percent(double fraction, int decimals) {
     if (!std::isfinite(fraction)) return "n/a";
     char buf[32];

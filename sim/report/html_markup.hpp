@@ -8,11 +8,12 @@
 #include <cstdint>
 #include <string>
 
+#include "report/text_layout.hpp"
+
 namespace hls4pc::report::html {
 
 std::string escape(const std::string& s);  // text and attribute values
-// 556547 -> "556,547"; fractional values keep `decimals` digits.
-std::string grouped(double v, int decimals = 0);
+using report::grouped;  // 556547 -> "556,547" (text_layout.hpp)
 std::string percent(double fraction, int decimals = 1);
 // The report's count j[key]; 0 when absent or not a number (a functional run has no cycles).
 inline std::uint64_t count_or_zero(const nlohmann::json& j, const char* key) {

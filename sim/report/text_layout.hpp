@@ -24,6 +24,9 @@ std::string rate_text(double v);
 // A fraction as a percentage with `decimals` decimals: 0.8512 -> "85.1%".
 std::string percent_text(double fraction, int decimals = 1);
 
+// 556547 -> "556,547"; fractional values keep `decimals` digits ("n/a" when not finite).
+std::string grouped(double v, int decimals = 0);
+
 // A figure that counts whole things (cycles, LUTs): a JSON integer when it is one, so
 // scripts and `jq` see 556547, not 556547.0; a fractional value (a mean) stays a double.
 nlohmann::json count_json(double v);

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "check/rtl_crosscheck.hpp"
 #include "export/hls_export.hpp"
 #include "util/ascii.hpp"
 #include "util/error.hpp"
@@ -149,11 +150,67 @@ std::string stage_of_module(const graph::Graph& g, const std::string& module) {
     return "";
 }
 
+namespace {
+// The stages an RTL trace measures: whole frames, first input to last output (or the output
+// frames' interval), with no cycle spent waiting on a neighbour — a stalled frame measures the
+// testbench as much as the stage.
+void add_rtl_trace(const graph::Graph& g, const ScheduleCalibrationOptions& o, std::map<std::string, StageReport>& by_stage,
+                   std::vector<std::string>& warnings) {
+    if (o.rtl_map.empty() || o.rtl_expected_dir.empty())
+        throw InputError("--rtl-vcd " + o.rtl_vcd + ": needs --rtl-map (the trace's stream signals) and --expected-dir "
+                         "(the simulator's dump directory the map names streams of)");
+    const check::RtlTraceMap map = check::read_rtl_trace_map(o.rtl_map);
+    const check::DumpManifest m = check::read_dump_manifest(o.rtl_expected_dir);
+    if (!m.hw.empty() && m.hw != g.hw_name)
+        warnings.push_back("--expected-dir " + o.rtl_expected_dir + " was dumped with hw config '" + m.hw +
+                           "', the base is '" + g.hw_name + "'");
+    const check::RtlTrace t = check::read_rtl_trace(o.rtl_vcd, map, m, o.rtl_clock, 1);  // timing only
+    std::size_t used = 0;
+    std::string left_out;  // why each stage was not taken
+    const auto skip = [&](const std::string& why) {
+        warnings.push_back(why);
+        left_out += "; " + why;
+    };
+    for (const check::RtlStageTiming& st : check::rtl_stage_timing(t, m)) {
+        if (g.stage_index(st.stage) < 0)
+            throw InputError(o.rtl_expected_dir + "/" + check::kDumpManifest + ": stage '" + st.stage +
+                             "' is not a stage of the base hw config's graph (" + some_stages(g) + ")");
+        if (st.measure.empty()) {
+            skip(st.stage + ": not measured by " + o.rtl_vcd + " (" + st.why_not + ")");
+            continue;
+        }
+        if (st.input_idle > 0 || st.output_blocked > 0) {
+ skip(st.stage + ": left out: it waited " + std::to_string((long long)st.input_idle) +
+                               " cycles a frame on its input and " + std::to_string((long long)st.output_blocked) +
+                               " on its output in " + o.rtl_vcd + " (trace it without stalls)");
+            continue;
+        }
+        StageReport& s = by_stage[st.stage];
+        if (!s.cosim_file.empty())
+            throw InputError("stage '" + st.stage + "' is measured twice: by " + s.cosim_file + " and by " + o.rtl_vcd);
+        if (s.stage.empty()) {
+            s.stage = st.stage;
+            s.how = "RTL trace, map " + o.rtl_map;
+            s.schedule.file = recorded_path(o.rtl_vcd, o.relative_to);
+            s.schedule.tool = "RTL trace";
+            s.schedule.module = st.stage;
+        }
+        s.cosim_file = o.rtl_vcd;
+        s.schedule.cosim_file = recorded_path(o.rtl_vcd, o.relative_to);
+        s.schedule.cosim_interval = (std::uint64_t)(st.measured + 0.5);
+        ++used;
+    }
+    if (!used)
+        throw InputError("--rtl-vcd " + o.rtl_vcd + ": no stage measured (map " + o.rtl_map +
+                         "): map a stage's input and output streams and trace a whole frame" + left_out);
+}
+}  // namespace
+
 ScheduleCalibration calibrate_schedules(const graph::Graph& g, const ScheduleCalibrationOptions& o) {
     ScheduleCalibration out;
     ModuleMaps maps(g, o.maps);
-    out.csynth_files = io::find_csynth_reports(o.csynth_dir);
-    if (out.csynth_files.empty() && o.cosim.empty())
+    if (!o.csynth_dir.empty()) out.csynth_files = io::find_csynth_reports(o.csynth_dir);
+    if (out.csynth_files.empty() && o.cosim.empty() && o.rtl_vcd.empty())
         throw InputError("--csynth " + o.csynth_dir + ": no csynth.xml or *_csynth.xml report under it");
 
     std::map<std::string, Found> tops, subs;  // by stage
@@ -245,6 +302,7 @@ ScheduleCalibration calibrate_schedules(const graph::Graph& g, const ScheduleCal
         s.schedule.cosim_latency = lat;
         s.schedule.cosim_interval = iv;
     }
+    if (!o.rtl_vcd.empty()) add_rtl_trace(g, o, by_stage, out.warnings);
     for (const auto& m : maps.unused()) {
         const std::string w = "--map " + m + ": no report has that module";
         spdlog::warn("{}", w);

@@ -25,13 +25,16 @@ struct ScheduleCalibrationOptions {
     std::string csynth_dir;               // searched recursively (io::find_csynth_reports)
     std::vector<std::string> cosim;       // <top>_cosim.rpt files
     std::vector<std::string> maps;        // "MODULE=STAGE"
+    // An RTL trace (calibrate --rtl-vcd): each stage the trace measures whole frames of,
+    // never waiting on its neighbours, gets its measured cycles a frame as a cosim interval.
+    std::string rtl_vcd, rtl_map, rtl_expected_dir, rtl_clock;
     std::string relative_to;              // report paths are recorded relative to this directory when possible
 };
 
 struct StageReport {
     std::string stage;                    // the graph's stage name
     graph::ReportedSchedule schedule;     // what the hw config records (paths as recorded)
-    std::string csynth_file, cosim_file;  // as found ("" = none)
+    std::string csynth_file, cosim_file;  // as found ("" = none; an RTL trace is a cosim_file)
     std::string how;                      // "name", "--map", "sub-module of <file>"
 };
 

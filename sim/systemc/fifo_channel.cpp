@@ -28,6 +28,7 @@ kernels::Frame FifoChannel::spare() {
 void FifoChannel::flush_tap() {
     if (!tap_open_) return;
     tap_open_ = false;
+    tap_sink_->stream_cycles(tap_frame_, tap_channel_, tap_first_cycle_, tap_last_cycle_);
     tap_sink_->stream_done(tap_frame_, tap_channel_, std::move(tap_values_));
     tap_values_ = kernels::Frame();
 }
@@ -36,6 +37,8 @@ void FifoChannel::enqueue(std::uint32_t frame, kernels::Frame&& values) {
     if (tap_sink_) {
         if (tap_open_ && frame != tap_frame_) flush_tap();
         if (frame < tap_frames_kept_) {
+            if (!tap_open_) tap_first_cycle_ = now_cycles();
+            tap_last_cycle_ = now_cycles();
             tap_open_ = true;
             tap_frame_ = frame;
             tap_values_.insert(tap_values_.end(), values.begin(), values.end());

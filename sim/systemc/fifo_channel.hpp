@@ -114,6 +114,7 @@ private:
     std::uint64_t tap_frames_kept_ = 0;
     bool tap_open_ = false;  // tap_values_ holds frame tap_frame_
     std::uint32_t tap_frame_ = 0;
+    std::uint64_t tap_first_cycle_ = 0, tap_last_cycle_ = 0;  // of tap_frame_'s tokens
     kernels::Frame tap_values_;
 };
 

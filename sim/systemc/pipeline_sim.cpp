@@ -82,6 +82,9 @@ public:
         if (forward_ && frame < forward_frames_) forward_->stream_done(frame, channel, kernels::Frame(values));
         if (frame < scores_.size()) scores_[frame] = std::move(values);
     }
+    void stream_cycles(std::uint64_t frame, std::size_t channel, std::uint64_t first, std::uint64_t last) noexcept override {
+        if (forward_ && frame < forward_frames_) forward_->stream_cycles(frame, channel, first, last);
+    }
 
 private:
     std::vector<kernels::Frame>& scores_;
