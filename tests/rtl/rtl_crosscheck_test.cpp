@@ -174,6 +174,9 @@ TEST_CASE("rtl: random TVALID/TREADY stalls shift the cycles, never the bits") {
         const auto& relu = stage(j, "embed.relu");
         CHECK(relu["measured"].get<double>() > 8194);
         CHECK(relu["input_idle"].get<double>() > 0);      // the harness withheld TVALID
+        // II 1 and nothing blocking its output: each edge its input was empty costs one edge.
+        CHECK(relu["output_blocked"] == 0);
+        CHECK(relu["measured"].get<double>() - 8194 == relu["input_idle"].get<double>());
         const auto& dwc = stage(j, "s1.group.dwc");
         CHECK(dwc["output_blocked"].get<double>() > 0);  // and TREADY
     }
