@@ -46,3 +46,4 @@ TEST_CASE("fuzz replay: format string inputs", "[bad_inputs][fuzz]") { CHECK(rep
 TEST_CASE("fuzz replay: config inputs", "[bad_inputs][fuzz]") { CHECK(replay("config", hls4pc::fuzz::config_target) > 0); }
 TEST_CASE("fuzz replay: HDF5 data set inputs", "[bad_inputs][fuzz]") { CHECK(replay("dataset", hls4pc::fuzz::dataset_target) > 0); }
 TEST_CASE("fuzz replay: tool report inputs", "[bad_inputs][fuzz]") { CHECK(replay("reports", hls4pc::fuzz::reports_target) > 0); }
+TEST_CASE("fuzz replay: VCD trace inputs", "[bad_inputs][fuzz]") { CHECK(replay("vcd", hls4pc::fuzz::vcd_target) > 0); }
