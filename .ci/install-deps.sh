@@ -6,8 +6,9 @@
 set -euo pipefail
 packages=(cmake g++ make pkg-config libsystemc-dev libeigen3-dev libspdlog-dev catch2 libhdf5-dev
           nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libtinyxml2-dev python3-numpy python3-h5py python3-yaml
-          chromium gtkwave verilator)  # the tests: chromium renders the --html page, gtkwave's vcd2fst/fst2vcd read
-                                       # --vcd traces back, verilator builds tests/rtl (crosscheck --rtl-vcd)
+          chromium gtkwave verilator iverilog)  # the tests: chromium renders the --html page, gtkwave's vcd2fst/
+                                                # fst2vcd read --vcd traces back, verilator and iverilog simulate
+                                                # tests/rtl (crosscheck --rtl-vcd)
 for arg in "$@"; do
   case "$arg" in
     --fuzz) packages+=(clang libclang-rt-14-dev) ;;

@@ -63,3 +63,19 @@ if(HLS4PC_VERILATOR)
   add_dependencies(hls4pc-tests rtl-harness)
   target_compile_definitions(hls4pc-tests PRIVATE HLS4PC_RTL_HARNESS_DIR="${CMAKE_CURRENT_BINARY_DIR}/rtl")
 endif()
+# The same design under Icarus Verilog (another writer of VCD): tests/rtl/relu_dwc_tb.v.
+find_program(HLS4PC_IVERILOG iverilog)
+find_program(HLS4PC_VVP vvp)
+if(HLS4PC_IVERILOG AND HLS4PC_VVP)
+  set(icarus_sources ${CMAKE_CURRENT_SOURCE_DIR}/rtl/relu_dwc_tb.v ${CMAKE_CURRENT_SOURCE_DIR}/rtl/relu_dwc_top.v
+                     ${CMAKE_CURRENT_SOURCE_DIR}/rtl/relu_simd.v ${CMAKE_CURRENT_SOURCE_DIR}/rtl/axis_dwc.v)
+  set(icarus_vvp ${CMAKE_CURRENT_BINARY_DIR}/rtl/relu_dwc_tb.vvp)
+  add_custom_command(OUTPUT ${icarus_vvp}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/rtl
+    COMMAND ${HLS4PC_IVERILOG} -g2012 -o ${icarus_vvp} ${icarus_sources}
+    DEPENDS ${icarus_sources}
+    COMMENT "iverilog: tests/rtl relu_dwc_tb")
+  add_custom_target(rtl-icarus DEPENDS ${icarus_vvp})
+  add_dependencies(hls4pc-tests rtl-icarus)
+  target_compile_definitions(hls4pc-tests PRIVATE HLS4PC_RTL_ICARUS_VVP="${HLS4PC_VVP} -n ${icarus_vvp}")
+endif()

@@ -3,6 +3,7 @@
 // from the cycle table in `rtl_trace_test::Scenario` (comments beside each).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -339,6 +340,18 @@ TEST_CASE("crosscheck --rtl-vcd: exit codes, the report, --write-dump a dump dir
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Catch::Contains("tb.dut.in_data"));
     CHECK_FALSE(std::filesystem::exists(f.dir.file("rtl2")));
+    // A trace cut off inside a vector value: exit 2 naming the file and line.
+    {
+        std::string cut = vcd_of(scenario()).substr(0, 900);
+        cut.resize(cut.rfind(" \""));  // ends in a vector value without its identifier
+        const std::string lines = std::to_string(std::count(cut.begin(), cut.end(), '\n') + 1);
+        std::ofstream(f.dir.file("cut.vcd")) << cut;
+        std::ofstream(f.map) << kMap;
+        r = testsupport::run_cli("crosscheck --rtl-vcd " + f.dir.file("cut.vcd") + " --map " + f.map +
+                                 " --expected-dir " + f.sim);
+        CHECK(r.exit_code == 2);
+        CHECK_THAT(r.err, Catch::Contains("cut.vcd:" + lines + ":"));
+    }
     r = testsupport::run_cli("crosscheck --expected-dir " + f.sim + " --actual-dir " + f.sim + " --map " + f.map);
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Catch::Contains("belong to --rtl-vcd"));

@@ -188,3 +188,29 @@ TEST_CASE("rtl: random TVALID/TREADY stalls shift the cycles, never the bits") {
     CHECK_THAT(c.err, Catch::Contains("no stage measured"));
     CHECK_FALSE(std::filesystem::exists(hw));
 }
+
+TEST_CASE("rtl: Icarus Verilog's VCD of the same design gives the same bits and cycles") {
+#ifndef HLS4PC_RTL_ICARUS_VVP
+    WARN("skipped: cmake found no iverilog/vvp (apt-get install iverilog)");
+#else
+    // Icarus writes another VCD: scopes under tb, `reg`s beside `wire`s, a 1024-bit reg (the
+    // file name), 1 ps timescale, and inputs that change in the rising edge's own time step.
+    Setup s("rtl-relu-dwc-icarus");
+    const std::string vcd = s.dir.file("icarus.vcd");
+    const std::string run = std::string(HLS4PC_RTL_ICARUS_VVP) + " +in=" + s.in + " +words=16384 +vcd=" + vcd + " > " +
+                            s.dir.file("icarus.log");
+    REQUIRE(std::system(run.c_str()) == 0);
+    std::ofstream(s.map) << "clock: tb.clk\nreset: tb.rst\nstreams:\n"
+                            "  - {name: 004_embed.requant_out0, tdata: tb.in_tdata, tvalid: tb.in_tvalid, tready: tb.in_tready}\n"
+                            "  - {name: 005_embed.relu_out0, tdata: tb.dut.relu_tdata, tvalid: tb.dut.relu_tvalid, "
+                            "tready: tb.dut.relu_tready}\n"
+                            "  - {name: 006_s1.group.dwc_out0, tdata: tb.dut.out_tdata, tvalid: tb.dut.out_tvalid, "
+                            "tready: tb.dut.out_tready}\n";
+    const auto j = s.crosscheck(vcd);
+    CHECK(j["identical"] == true);
+    CHECK(j["streams_identical"] == 6);
+    CHECK(j["trace"]["timescale"] == "1ps");
+    CHECK(stage(j, "embed.relu")["measured"] == 8194);
+    CHECK(stage(j, "s1.group.dwc")["measured"] == 8193);
+#endif
+}
