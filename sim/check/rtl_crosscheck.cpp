@@ -162,7 +162,7 @@ RtlCrosscheck crosscheck_rtl_trace(const std::string& vcd, const std::string& ma
         }
         if (e.frames) {
             e.measured = sum / (double)e.frames;
-            if (e.simulated_frames == e.frames) e.simulated = sim_sum / (double)e.frames;
+            if (e.simulated_frames) e.simulated = sim_sum / (double)e.simulated_frames;
             c.end_to_end = e;
         }
     }

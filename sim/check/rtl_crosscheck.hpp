@@ -47,9 +47,9 @@ struct RtlStageTiming {
 // and as the SystemC run that wrote the dump timed it (its tokens' cycles).
 struct RtlEndToEnd {
     std::string from, to;  // stream files
-    std::uint64_t frames = 0, simulated_frames = 0;
-    double measured = 0;
-    std::optional<double> simulated;
+    std::uint64_t frames = 0, simulated_frames = 0;  // the trace's whole frames; of which the dump timed
+    double measured = 0;              // mean over `frames`
+    std::optional<double> simulated;  // mean over `simulated_frames`
 };
 
 struct RtlCrosscheck {

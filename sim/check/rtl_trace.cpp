@@ -227,6 +227,10 @@ RtlTrace read_rtl_trace(const std::string& vcd, const RtlTraceMap& map, const Du
         if (progress) progress(bytes, total);
     });
     collect.finish();
+    if (t.edges == 0)
+        throw InputError(vcd + ": the clock '" + t.clock + "' never rises (0 -> 1) in the trace" +
+                         (clock.empty() ? " (" + map.clock_where + ")" : std::string(" (--clock)")) +
+                         ": expected the clock of the mapped streams");
     t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return t;
 }

@@ -1,5 +1,6 @@
 #include "report/rtl_crosscheck_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -92,7 +93,14 @@ void print_rtl_crosscheck(std::ostream& out, const check::RtlCrosscheck& c) {
     std::snprintf(line, sizeof line, "%-5s %-36s %12s %12s %10s %9s %9s %12s %12s %7s\n", "frame", "stream", "first",
                   "last", "interval", "idle", "blocked", "sim first", "sim last", "ratio");
     out << line;
+    // A human table: the dump's frames (at least 4); --json has every frame.
+    const std::uint64_t shown = std::max<std::uint64_t>(m.frames, 4);
+    std::uint64_t hidden = 0;
     for (const auto& r : c.streams) {
+        if (r.frame >= shown) {
+            ++hidden;
+            continue;
+        }
         const auto& d = m.streams[t.streams[r.trace_stream].stream];
         const std::string interval = r.interval ? grouped((double)*r.interval) : "-";
         const std::string sf = r.simulated ? grouped((double)r.simulated->first) : "-";
@@ -107,6 +115,9 @@ void print_rtl_crosscheck(std::ostream& out, const check::RtlCrosscheck& c) {
                       r.complete ? "" : "  (partial)");
         out << line;
     }
+    if (hidden)
+        out << "... and " << grouped((double)hidden) << " rows of frames from " << shown
+            << " on (--json lists every frame)\n";
     out << "stages (measured: first input to last output transaction, inclusive; model: its latency model never "
            "stalled, the dump's schedule):\n";
     for (const auto& s : c.stages) out << wrap(rtl_stage_line(s), "  ", "    ");
@@ -119,7 +130,9 @@ void print_rtl_crosscheck(std::ostream& out, const check::RtlCrosscheck& c) {
         if (e.simulated) {
             char pct[32];
             std::snprintf(pct, sizeof pct, "%+.3f%%", *e.simulated > 0 ? 100.0 * (e.measured - *e.simulated) / *e.simulated : 0.0);
-            l += ", simulated " + grouped(*e.simulated, 0) + " (the SystemC run's tokens), " + pct;
+            l += ", simulated " + grouped(*e.simulated, 0) + " (the SystemC run's tokens" +
+                 (e.simulated_frames < e.frames ? ", its " + std::to_string(e.simulated_frames) + " frames" : "") +
+                 "), " + pct;
         }
         out << wrap(l, "", "  ");
     }

@@ -295,6 +295,11 @@ TEST_CASE("rtl trace: map errors name the map's field and the nearest signal") {
     CHECK_THAT(e, Catch::Contains("16 bits wide") && Catch::Contains("1-bit handshake"));
     e = err("clock: tb.clk\nstreams:\n  - {name: 000_input_out0, tdata: tb.dut.in_tdata, tvalid: tb.dut.in_tvalid, tredy: x}\n");
     CHECK_THAT(e, Catch::Contains("tredy"));
+    // A clock that never rises (stuck at 0 here): a diagnosis, not an empty comparison.
+    std::ofstream(f.vcd) << "$scope module tb $end\n$var wire 1 ! clk $end\n$var wire 16 \" d $end\n"
+                            "$var wire 1 # v $end\n$upscope $end\n$enddefinitions $end\n#0\n0!\n1#\n#10\nb1 \"\n";
+    e = err("clock: tb.clk\nstreams:\n  - {name: 000_input_out0, tdata: tb.d, tvalid: tb.v}\n");
+    CHECK_THAT(e, Catch::Contains("t.vcd: the clock 'tb.clk' never rises") && Catch::Contains("field 'clock'"));
     e = err("clock: tb.clk\nstreams: []\n");
     CHECK_THAT(e, Catch::Contains("streams") && Catch::Contains("at least one stream"));
 }
