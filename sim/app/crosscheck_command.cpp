@@ -86,7 +86,6 @@ int run_rtl_crosscheck(const CrosscheckOptions& o) {
     else
         report::print_rtl_crosscheck(std::cout, c);
     if (!c.identical()) return 1;
-    if (o.require_all && c.bits.count(check::StreamStatus::Missing)) return 1;
     int status = 0;
     if (o.cycle_tolerance >= 0)
         for (const auto& s : c.stages)

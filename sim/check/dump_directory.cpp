@@ -92,20 +92,21 @@ std::string dump_manifest_text(const DumpManifest& dm) {
 }
 
 namespace {
-DumpManifest graph_manifest(const graph::Graph& g, std::uint64_t frames, const std::string& source) {
+DumpManifest graph_manifest(const graph::Graph& g, std::uint64_t frames, const std::string& source,
+                            std::vector<DumpStream> streams) {
     DumpManifest m;
     m.model = g.model_name;
     m.hw = g.hw_name;
     m.weights = g.weights_source;
     m.source = source;
     m.frames = frames;
-    m.streams = dump_streams(g);
+    m.streams = std::move(streams);
     return m;
 }
 }  // namespace
 
 std::string dump_manifest_text(const graph::Graph& g, std::uint64_t frames, const std::string& source) {
-    return dump_manifest_text(graph_manifest(g, frames, source));
+    return dump_manifest_text(graph_manifest(g, frames, source, dump_streams(g)));
 }
 
 const DumpStream* DumpManifest::find(const std::string& stem) const {
@@ -158,8 +159,7 @@ void DumpWriter::finish() {
         throw std::logic_error("dump: " + std::to_string(written_) + " streams written, expected " +
                                std::to_string(frames_) + " frames x " + std::to_string(streams_.size()) +
                                " streams (a simulator bug)");
-    DumpManifest m = graph_manifest(g_, frames_, source_);
-    for (std::size_t i = 0; i < m.streams.size(); ++i) m.streams[i].cycles = streams_[i].cycles;
+    DumpManifest m = graph_manifest(g_, frames_, source_, streams_);  // streams_ hold the cycles
     m.stages = stages_;
     write_file_atomically(out_.path(kDumpManifest), [&](std::ostream& o) { o << dump_manifest_text(m); });
 }

@@ -68,9 +68,9 @@ std::vector<RtlStageTiming> rtl_stage_timing(const RtlTrace& t, const DumpManife
             }
             values.push_back(last >= first ? last - first + 1 : 0);
         }
-        if (values.empty()) st.why_not = "no frame of its input and output streams is whole in the trace";
         if (values.empty()) {
             st.measure.clear();
+            st.why_not = "no frame of its input and output streams is whole in the trace";
         } else {
             st.frames = values.size();
             double sum = 0;

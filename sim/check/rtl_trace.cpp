@@ -181,7 +181,7 @@ RtlTrace read_rtl_trace(const std::string& vcd, const RtlTraceMap& map, const Du
     t.timescale = reader.timescale();
     TraceResolver resolve(reader);
     const int clk = resolve.watch(t.clock, clock.empty() ? map.clock_where : "--clock", 1);
-    const int rst = map.reset.empty() ? -1 : resolve.watch(map.reset, map.file + ": field reset", 1);
+    const int rst = map.reset.empty() ? -1 : resolve.watch(map.reset, map.reset_where, 1);
 
     // The map's streams in dataflow order.
     std::vector<const RtlStreamSignals*> order;

@@ -15,6 +15,7 @@ RtlTraceMap read_rtl_trace_map(const std::string& path) {
     m.clock = root.text("clock");
     m.clock_where = root.where("clock");
     m.reset = root.text("reset", "");
+    m.reset_where = root.where("reset");
     m.reset_active_high = root.choice("reset_active", "high", {"high", "low"}) == "high";
     io::ConfigNode list = root.child("streams");
     std::set<std::string> names;

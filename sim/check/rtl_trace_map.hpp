@@ -27,7 +27,7 @@ struct RtlStreamSignals {
 struct RtlTraceMap {
     std::string file;
     std::string clock, clock_where;
-    std::string reset;
+    std::string reset, reset_where;
     bool reset_active_high = true;
     std::vector<RtlStreamSignals> streams;
 };

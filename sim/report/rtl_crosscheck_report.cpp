@@ -22,6 +22,16 @@ std::string signed_count(double v, int decimals) {
     return (v >= 0 ? "+" : "-") + grouped(std::fabs(v), decimals);
 }
 
+// "+6.248%": `d` relative to `base`.
+std::string signed_percent(double d, double base) {
+    char pct[32];
+    std::snprintf(pct, sizeof pct, "%+.3f%%", base > 0 ? 100.0 * d / base : 0.0);
+    return pct;
+}
+
+// A mean of whole counts: no decimals when it is whole.
+std::string mean_count(double v) { return grouped(v, v == std::floor(v) ? 0 : 1); }
+
 }  // namespace
 
 std::string rtl_stage_line(const check::RtlStageTiming& s) {
@@ -34,9 +44,7 @@ std::string rtl_stage_line(const check::RtlStageTiming& s) {
     const double model = (double)*s.model, d = s.measured - model;
     line += ", model " + grouped(model) + (s.schedule.empty() ? "" : " (" + s.schedule + ")") + ", " +
             signed_count(d, whole ? 0 : 1);
-    char pct[32];
-    std::snprintf(pct, sizeof pct, "%+.3f%%", model > 0 ? 100.0 * d / model : 0.0);
-    line += std::string(" (") + pct;
+    line += " (" + signed_percent(d, model);
     if (s.pixels) {
         char px[32];
         std::snprintf(px, sizeof px, "%+.3f", d / (double)s.pixels);
@@ -44,9 +52,7 @@ std::string rtl_stage_line(const check::RtlStageTiming& s) {
     }
     line += ")";
     if (s.input_idle > 0 || s.output_blocked > 0)
-        line += "; waited " + grouped(s.input_idle, s.input_idle == std::floor(s.input_idle) ? 0 : 1) +
-                " cycles on its input, " +
-                grouped(s.output_blocked, s.output_blocked == std::floor(s.output_blocked) ? 0 : 1) +
+        line += "; waited " + mean_count(s.input_idle) + " cycles on its input, " + mean_count(s.output_blocked) +
                 " on its output";
     return line;
 }
@@ -127,13 +133,10 @@ void print_rtl_crosscheck(std::ostream& out, const check::RtlCrosscheck& c) {
         const auto& e = *c.end_to_end;
         std::string l = "end to end (" + e.from + " first to " + e.to + " last): measured " + grouped(e.measured, 0) +
                         " cycles a frame";
-        if (e.simulated) {
-            char pct[32];
-            std::snprintf(pct, sizeof pct, "%+.3f%%", *e.simulated > 0 ? 100.0 * (e.measured - *e.simulated) / *e.simulated : 0.0);
+        if (e.simulated)
             l += ", simulated " + grouped(*e.simulated, 0) + " (the SystemC run's tokens" +
                  (e.simulated_frames < e.frames ? ", its " + std::to_string(e.simulated_frames) + " frames" : "") +
-                 "), " + pct;
-        }
+                 "), " + signed_percent(e.measured - *e.simulated, *e.simulated);
         out << wrap(l, "", "  ");
     }
     out << (c.identical() ? "result: IDENTICAL bits in the " + std::to_string(c.trace.streams.size()) +

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -381,4 +382,32 @@ TEST_CASE("export-hls --project writes a crosscheck map of its top's ports for t
     const std::string tb = testsupport::slurp(project + "/tb_streams.h");
     CHECK_THAT(tb, Catch::Contains("\"" + map.streams[1].name + ".hex\""));
     CHECK_THAT(testsupport::slurp(project + "/run_hls.tcl"), Catch::Contains("-trace_level port"));
+}
+
+TEST_CASE("rtl trace: a manifest's cycles and stages are checked, each error naming its field") {
+    testsupport::ScratchDir dir("rtl-trace-manifest-fields");
+    const std::string sim = dir.file("sim");
+    write_dump_dir(sim);
+    const std::string path = sim + "/manifest.json";
+    const nlohmann::json good = nlohmann::json::parse(testsupport::slurp(path));
+    auto err = [&](const std::function<void(nlohmann::json&)>& edit) {
+        nlohmann::json j = good;
+        edit(j);
+        testsupport::write_json(path, j);
+        return testsupport::error_of([&] { hls4pc::check::read_dump_manifest(sim); });
+    };
+    std::string e = err([](nlohmann::json& j) { j["streams"][1]["cycles"][0] = {108, 104}; });
+    CHECK_THAT(e, Catch::Contains("manifest.json.streams[1].cycles[0]") && Catch::Contains("[108,104]") &&
+                      Catch::Contains("first <= last"));
+    e = err([](nlohmann::json& j) { j["streams"][0]["cycles"].push_back({120, 123}); });
+    CHECK_THAT(e, Catch::Contains("streams[0].cycles") && Catch::Contains("at most 2"));
+    e = err([](nlohmann::json& j) { j["streams"][0]["cycles"][1] = {-1, 3}; });
+    CHECK_THAT(e, Catch::Contains("streams[0].cycles[1]"));
+    e = err([](nlohmann::json& j) { j["stages"] = "r"; });
+    CHECK_THAT(e, Catch::Contains("manifest.json.stages") && Catch::Contains("expected an array"));
+    e = err([](nlohmann::json& j) { j["stages"][0].erase("cycles_per_frame"); });
+    CHECK_THAT(e, Catch::Contains("stages[0]") && Catch::Contains("missing field 'cycles_per_frame'"));
+    e = err([](nlohmann::json& j) { j["stages"][0]["cycles_per_frame"] = "6"; });
+    CHECK_THAT(e, Catch::Contains("stages[0].cycles_per_frame") && Catch::Contains("expected an integer"));
+    CHECK(err([](nlohmann::json&) {}).empty());  // the unedited manifest reads
 }
