@@ -14,14 +14,14 @@
 
 namespace hls4pc::report {
 
-// "accuracy" block (schema in docs/run-report.md) and the "layers" array.
 // What the accuracy is set beside: the model authors' published figures and how the weights
-// were made (the weights file's `source`).
+// were made (the weights file's `source`; "" when unknown).
 struct AccuracyContext {
     graph::PublishedAccuracy published;
     std::string weights_training;
 };
 
+// "accuracy" block (schema in docs/run-report.md) and the "layers" array.
 nlohmann::json accuracy_json(const accuracy::Evaluation& e, const AccuracyContext& context = {});
 nlohmann::json layer_errors_json(const accuracy::Evaluation& e);
 void print_accuracy(std::ostream& out, const accuracy::Evaluation& e, const AccuracyContext& context = {});

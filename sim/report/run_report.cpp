@@ -238,7 +238,7 @@ json run_report_json(const RunSummary& s) {
         j["frames"].push_back(fr);
     }
     if (s.evaluation) {
-        j["accuracy"] = accuracy_json(*s.evaluation, {s.published, s.weights_training});
+        j["accuracy"] = accuracy_json(*s.evaluation, s.accuracy_context);
         j["layers"] = layer_errors_json(*s.evaluation);
     } else if (!s.labels.empty()) {
         j["accuracy"] = {{"correct", correct}, {"samples", std::min(s.labels.size(), frame_count(s))}};
@@ -406,7 +406,7 @@ void print_run_report(std::ostream& o, const RunSummary& s) {
     o << "model " << g.model_name << " on " << g.hw_name << " at " << g.clock_mhz << " MHz, " << s.mode << " run\n";
     o << wrap(g.weights_source, "  weights: ", "           ") << wrap(s.data_source, "  data:    ", "           ")
       << "\n";
-    if (s.evaluation) print_accuracy(o, *s.evaluation, {s.published, s.weights_training});
+    if (s.evaluation) print_accuracy(o, *s.evaluation, s.accuracy_context);
     if (s.sim) {
         o << "throughput (SystemC, " << s.sim->frames.size()
           << (s.sim->frames.size() == 1 ? " frame)\n" : " frames back to back)\n");

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "accuracy/evaluation.hpp"
+#include "report/accuracy_report.hpp"
 #include "functional/functional_run.hpp"
 #include "graph/graph.hpp"
 #include "systemc/sim_result.hpp"
@@ -35,9 +36,8 @@ struct RunSummary {
     // Why a run without SystemC has no timing of its own ("" : --functional's reason).
     std::string no_systemc_reason;
     // Printed beside the accuracy: what the model's authors published, and how these
-    // weights were made (the weights file's `source`; "" when unknown).
-    graph::PublishedAccuracy published;
-    std::string weights_training;
+    // weights were made.
+    AccuracyContext accuracy_context;
 };
 
 nlohmann::json run_report_json(const RunSummary& s);

@@ -264,8 +264,8 @@ RunResult run_session(RunOptions o) {
     s.data_source = data_description(o, d);
     s.labels.assign(d.labels.begin(), d.labels.end());
     s.class_names = d.class_names;
-    s.published = p.model.published;
-    if (p.weights) s.weights_training = p.weights->source;
+    s.accuracy_context.published = p.model.published;
+    if (p.weights) s.accuracy_context.weights_training = p.weights->source;
 
     // Accuracy: every cloud through the functional path, the float reference beside it.
     const bool accuracy_run = !o.data.empty();
